@@ -6,7 +6,8 @@
 //   workbook  the chapters' own code (ch3 forward/symplectic/backward Euler, ch4 Heun and RK4
 //             through the given driver wb::integrate; ch7's linearly-implicit step) and the
 //             fast path (wb::sim: the Simulator on meshes; on the spring the tight scalar
-//             loops and the precomputed step matrices of a linear scene);
+//             loops and the precomputed step matrices of a linear scene; on meshes also
+//             the embedded pairs DP5(4) and RK8(7) under error control, wb/sim/adaptive.h);
 //   GSL       rk2, rk4 (fixed steps), rkf45, rkck, rk8pd, msadams, msbdf, bsimp (adaptive);
 //   odeint    runge_kutta4 (fixed), runge_kutta_dopri5, rosenbrock4 (adaptive).
 // Every external method integrates the same first-order system with the same force code
@@ -27,6 +28,7 @@
 #include "simulate.h"
 #include "spring_1d.h"
 #include "springs_3d.h"
+#include "wb/sim/adaptive.h"
 #include "wb/sim/oscillator.h"
 
 #include <algorithm>
@@ -131,6 +133,23 @@ Runner sim_runner(const sim::SceneDesc& scene, sim::Integrator integrator, const
   };
 }
 
+Runner adaptive_runner(const sim::SceneDesc& scene, const sim::EmbeddedPair& pair,
+                       const Eigen::VectorXd& y0, double T, double tol) {
+  const auto A = std::make_shared<sim::AdaptiveNystrom>(scene, pair, tol);
+  return [=](Eigen::VectorXd& y) {
+    const Eigen::Index n = y0.size() / 2;
+    try {
+      A->set_state(y0.head(n), y0.tail(n));
+      A->advance(T);
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+    y.resize(2 * n);
+    y << A->q(), A->v();
+    return y.allFinite();
+  };
+}
+
 std::vector<Method> spring_methods(const SpringProblem& p, const ProblemSetup& setup) {
   std::vector<Method> out;
   const Spring1D spring(p.m, p.k);
@@ -223,6 +242,12 @@ std::vector<Method> mesh_methods(const Mesh& mesh, const Eigen::VectorXi& pins, 
     const sim::Integrator I = integrator;
     out.push_back({name, "workbook", true, [=](double N) {
                      return sim_runner(scene, I, y0, T, std::lround(N));
+                   }});
+  }
+  // the embedded pairs under error control, in Runge-Kutta-Nystrom form (wb/sim/adaptive.h)
+  for (const auto& pair : {sim::dormand_prince_54(), sim::prince_dormand_87()}) {
+    out.push_back({"sim " + pair.name + " adaptive (Nystrom)", "workbook", false, [=](double tol) {
+                     return adaptive_runner(scene, pair, y0, T, tol);
                    }});
   }
   return out;
