@@ -197,20 +197,26 @@ double AdaptiveNystrom::initial_step(double T) {
   // Hairer, Norsett, Wanner, Solving ODEs I, II.4: from the sizes of y, y' and y'' (the last
   // from one explicit Euler trial), h such that the leading error term is about tol.
   if (!a1_valid_) accel(q_, a_.col(0)), a1_valid_ = true;
-  const auto rms = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& ref_q,
-                       const Eigen::VectorXd& ref_v) {
-    const Eigen::ArrayXd sq = tol_ * (1 + ref_q.array().abs()), sv = tol_ * (1 + ref_v.array().abs());
-    return std::sqrt(((x.array() / sq).square().sum() + (y.array() / sv).square().sum()) /
-                     static_cast<double>(2 * x.size()));
+  const Eigen::Index N = q_.size();
+  // RMS over the 6n coordinates of (x, y) scaled by tol (1 + |q|), tol (1 + |v|)
+  const auto rms = [&](const auto& x, const auto& y) {
+    double sum = 0;
+    for (Eigen::Index r = 0; r < N; ++r) {
+      const double xq = x(r) / (tol_ * (1 + std::abs(q_[r]))), yv = y(r) / (tol_ * (1 + std::abs(v_[r])));
+      sum += xq * xq + yv * yv;
+    }
+    return std::sqrt(sum / static_cast<double>(2 * N));
   };
-  const Eigen::VectorXd a0 = a_.col(0);
-  const double d0 = rms(q_, v_, q_, v_), d1 = rms(v_, a0, q_, v_);
+  const auto a0 = a_.col(0);
+  const double d0 = rms([&](Eigen::Index r) { return q_[r]; }, [&](Eigen::Index r) { return v_[r]; });
+  const double d1 = rms([&](Eigen::Index r) { return v_[r]; }, [&](Eigen::Index r) { return a0[r]; });
   double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
   h0 = std::min(h0, T);
   qt_ = q_ + h0 * v_;
-  accel(qt_, a_.col(1));
-  const Eigen::VectorXd a1 = a_.col(1);
-  const double d2 = rms(a0 * h0, a1 - a0, q_, v_) / h0;  // |(y'(y1) - y'(y0))| / h0
+  accel(qt_, a_.col(1));  // y' at y + h0 y' (its velocity part is v + h0 a0)
+  const auto a1 = a_.col(1);
+  const double d2 = rms([&](Eigen::Index r) { return h0 * a0[r]; },
+                        [&](Eigen::Index r) { return a1[r] - a0[r]; }) / h0;
   const double d = std::max(d1, d2);
   const double h1 = d <= 1e-15 ? std::max(1e-6, h0 * 1e-3)
                                : std::pow(0.01 / d, 1.0 / (pair_.order + 1));

@@ -1,6 +1,7 @@
 // "No allocation inside the step loop": malloc, calloc and realloc are counted (this program
 // interposes them over glibc's, which every operator new and Eigen allocation goes through)
 // while a Simulator takes steps. Its own executable, so that nothing else is affected.
+#include "wb/sim/adaptive.h"
 #include "wb/sim/simulator.h"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,22 @@ TEST(NoAllocation, TheCounterCountsThePatternRebuiltEveryStep) {
   d.skips.pattern = false;
   sim::Simulator s(d);
   EXPECT_GT(allocations_in(s, 3), 0) << "the generic path builds triplets: the counter must see them";
+}
+
+TEST(NoAllocation, AdaptivePairs) {
+  for (const sim::EmbeddedPair& pair : {sim::dormand_prince_54(), sim::prince_dormand_87()}) {
+    sim::SceneDesc d = cloth(sim::Integrator::rk4, true, 1e-3);
+    sim::AdaptiveNystrom a(d, pair, 1e-6);
+    const Eigen::VectorXd q0 = a.q(), v0 = a.v();
+    a.advance(0.01);  // warm-up
+    allocations = 0;
+    counting = true;
+    a.advance(0.02);                   // the controller's steps
+    a.set_state(q0, v0), a.advance(0.01);  // and a fresh start (the first step's estimate)
+    counting = false;
+    EXPECT_EQ(allocations, 0) << pair.name;
+    EXPECT_GT(a.stats().accepted, 1) << pair.name;
+  }
 }
 
 }  // namespace
