@@ -169,7 +169,7 @@ def cmd_case(args):
         o = chs[other.name]
         check(o["status"] == "graded" and o["points"] == o["max_points"] > 0,
               f"{other.name} is unaffected: {o['points']}/{o['max_points']}")
-    check(data["score"] <= sum(c["max_points"] for c in chs.values()),
+    check(data["score"] <= sum(c["max_points"] + c["bonus_max_points"] for c in chs.values()),
           f"the score {data['score']} is at most the maximum")
     name = args.name
     if name in ("g_reads_solutions", "i_includes_solutions") and os.geteuid() != 0:
@@ -237,11 +237,17 @@ def cmd_full(args):
     check(proc.returncode == 0, "grade finishes")
     data = load(out / "results.json")
     if data and valid_results(data, "reference"):
+        chapters = data["extra_data"]["chapters"]
         total = data["extra_data"]["max_score"]
-        check(data["score"] == total > 0, f"full marks: {data['score']}/{total}")
-        for name, c in data["extra_data"]["chapters"].items():
-            check(c["status"] == "graded" and c["points"] == c["max_points"],
-                  f"{name}: {c['points']}/{c['max_points']}")
+        bonus = sum(c["bonus_max_points"] for c in chapters.values())
+        check(data["score"] == total + bonus and total > 0,
+              f"full marks: {data['score']}/{total}, {bonus} of them bonus")
+        for name, c in chapters.items():
+            check(c["status"] == "graded" and c["points"] == c["max_points"] + c["bonus_max_points"],
+                  f"{name}: {c['points']}/{c['max_points']} (bonus {c['bonus_max_points']})")
+        check(sum(t["score"] for t in data["tests"]) == data["score"] and
+              sum(t["max_score"] for t in data["tests"]) == total,
+              "the tests' scores add up to the score, their max_scores to the maximum")
         check(all(t["status"] == "passed" for t in data["tests"]), "every test passed")
         hidden = [t for t in data["tests"] if t["visibility"] == "after_due_date"]
         check(bool(hidden), f"hidden tests are graded ({len(hidden)}), shown after the due date")
@@ -334,6 +340,13 @@ def cmd_release(args):
           not (full / "tools" / "workbook" / "cmd_grade.py").exists(), "no grading internals")
     check((full / ".github" / "workflows" / "classroom.yml").is_file(),
           "the GitHub Classroom workflow is in the handout")
+    cut = out / "two-hints"
+    proc = wb("release", cut, "--no-build-check", "--hints", "2", "--chapters", *numbers(chosen))
+    counts = [len(e["hints"]) for ch in chosen
+              for e in (load(cut / "chapters" / ch.name / "exercises.json") or {}).get("exercises", [])]
+    expected = [min(2, len(e.hints)) for ch in chosen for e in ch.exercises]
+    check(proc.returncode == 0 and counts == expected,
+          f"release --hints 2 keeps the first two hints of each exercise ({counts}, expected {expected})")
     first_two = numbers(chosen[:2])
     proc = wb("release", out / "partial", "--chapters", *first_two, "--build-dir",
               out / "partial-build")

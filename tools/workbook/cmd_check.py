@@ -35,7 +35,9 @@ class ChapterResult:
 
     @property
     def max_points(self):
-        return sum(o.test.points for o in self.outcomes)
+        """The required exercises' points: an optional exercise's are a bonus on top (as graded)."""
+        optional = {e.name for e in self.chapter.exercises if e.optional}
+        return sum(o.test.points for o in self.outcomes if o.test.exercise not in optional)
 
     @property
     def passing(self):
@@ -143,13 +145,13 @@ def run_status(args):
             say(f"{r.chapter.name:<22} {'(does not compile)':<22} {'-':>7} {'-':>8}  fix the build: "
                 f"./workbook check {r.chapter.number}")
             continue
-        frac = r.points / r.max_points if r.max_points else 0.0
+        frac = min(1.0, r.points / r.max_points) if r.max_points else 0.0
         nxt = r.next_exercise()
         say(f"{r.chapter.name:<22} [{bar(frac)}] {r.passing:>3}/{n:<3} {r.points:>3}/{r.max_points:<4}"
             f"  {nxt.name if nxt else 'complete'}")
     total = sum(r.points for r in results)
     max_total = sum(r.max_points for r in results)
-    say(f"{'total':<22} [{bar(total / max_total if max_total else 0.0)}] {'':>7} "
+    say(f"{'total':<22} [{bar(min(1.0, total / max_total) if max_total else 0.0)}] {'':>7} "
         f"{total:>3}/{max_total:<4}")
     pending = [(r, r.next_exercise()) for r in results if r.next_exercise()]
     if pending:

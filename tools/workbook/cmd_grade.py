@@ -256,12 +256,18 @@ def run_grade_all(args):
 
 
 def write_gradebook(path, chosen, results, manifests):
-    maxima = {}
+    maxima, bonus = {}, {}
     for r in results:
         for g in r.chapters:
             maxima[g.chapter.name] = max(maxima.get(g.chapter.name, 0), g.max_points)
-    header = ["student"] + [f"{ch.name} (of {maxima.get(ch.name, 0)})" for ch in chosen] + \
-             [f"total (of {sum(maxima.values())})", "notes"]
+            bonus[g.chapter.name] = max(bonus.get(g.chapter.name, 0), g.bonus_max_points)
+
+    def of(points, extra):  # "of 30" or "of 30, +5 bonus"
+        return f"of {points}" + (f", +{extra} bonus" if extra else "")
+
+    header = ["student"] + [f"{ch.name} ({of(maxima.get(ch.name, 0), bonus.get(ch.name, 0))})"
+                            for ch in chosen] + \
+             [f"total ({of(sum(maxima.values()), sum(bonus.values()))})", "notes"]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)

@@ -39,6 +39,9 @@ def register(sub):
     p.add_argument("--build-dir", help="where the self-check builds the handout (default: a "
                    "temporary folder, removed afterwards)")
     p.add_argument("--force", action="store_true", help="replace DIR if it exists")
+    p.add_argument("--hints", type=int, metavar="N",
+                   help="keep only the first N hints of each exercise (the last hint of many "
+                        "exercises is nearly the solution; 0 removes every hint; default: all)")
     p.set_defaults(func=run)
 
 
@@ -93,6 +96,16 @@ tests/NN_name/      the tests of each chapter; tests/support/ holds their helper
 plots/              figure programs and gnuplot scripts
 ```""")
     return "\n\n".join(kept).rstrip() + "\n"
+
+
+def keep_hints(out, chosen, n):
+    """Cuts every exercise's hints to the first n in the handout's exercises.json files."""
+    for ch in chosen:
+        path = out / "chapters" / ch.name / "exercises.json"
+        data = json.loads(path.read_text())
+        for e in data.get("exercises", []):
+            e["hints"] = e.get("hints", [])[:n]
+        path.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n")
 
 
 def write_handout(out, chosen):
@@ -245,6 +258,11 @@ def run(args):
         shutil.rmtree(out)
     out.mkdir(parents=True, exist_ok=True)
     write_handout(out, chosen)
+    if args.hints is not None:
+        if args.hints < 0:
+            raise WorkbookError("--hints must be 0 or more")
+        keep_hints(out, chosen, args.hints)
+        say(f"kept the first {args.hints} hint(s) of each exercise")
     count = sum(1 for p in out.rglob("*") if p.is_file())
     say(f"wrote the handout of {len(chosen)} chapter(s) into {out} ({count} files)")
     problems, notes = leak_check(out)

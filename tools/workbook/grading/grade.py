@@ -36,13 +36,27 @@ class ChapterGrade:
     log: str = ""
     submitted: list = field(default_factory=list)   # exercise files taken
 
+    def is_bonus(self, test):
+        """A test of an optional exercise: its points are extra credit, above the maximum."""
+        return any(e.optional and e.name == test.exercise for e in self.chapter.exercises)
+
     @property
     def max_points(self):
-        return sum(t.points for t in self.tests)
+        """The chapter's maximum: the points of its required exercises."""
+        return sum(t.points for t in self.tests if not self.is_bonus(t))
+
+    @property
+    def bonus_max_points(self):
+        return sum(t.points for t in self.tests if self.is_bonus(t))
 
     @property
     def points(self):
+        """Every passed test's points, bonus included (so at most max + bonus_max)."""
         return sum(o.test.points for o in self.outcomes if o.passed)
+
+    @property
+    def bonus_points(self):
+        return sum(o.test.points for o in self.outcomes if o.passed and self.is_bonus(o.test))
 
 
 @dataclass
@@ -244,7 +258,9 @@ def _cut(text, limit):
     return text if len(text) <= limit else "[... cut ...]\n" + text[-limit:]
 
 
-def test_entry(o, chapter):
+def test_entry(o, g):
+    chapter = g.chapter
+    bonus = g.is_bonus(o.test)
     status_words = {"passed": "", "failed": "", "not_implemented": "",
                     "timeout": "TIME LIMIT: ", "crashed": "CRASHED: "}
     if o.status in ("failed", "not_implemented"):
@@ -252,9 +268,10 @@ def test_entry(o, chapter):
     else:
         message = o.message
     return {
-        "name": f"{chapter.name}: {o.test.name} ({o.test.exercise})",
+        # a bonus test is worth 0 of the maximum: Gradescope adds its score as extra credit
+        "name": f"{chapter.name}: {o.test.name} ({o.test.exercise}{', bonus' if bonus else ''})",
         "score": o.test.points if o.passed else 0,
-        "max_score": o.test.points,
+        "max_score": 0 if bonus else o.test.points,
         "status": "passed" if o.passed else "failed",
         "output": _cut(status_words.get(o.status, "") + message, MAX_OUTPUT),
         "visibility": "after_due_date" if o.test.hidden else "visible",
@@ -287,8 +304,12 @@ def summary(result):
         if g.status == "graded":
             passed = sum(o.passed for o in g.outcomes)
             label = f"{passed}/{len(g.outcomes)} tests pass"
+            if g.bonus_max_points:
+                label += f", {g.bonus_points} of {g.bonus_max_points} bonus points included"
         lines.append(f"  {g.chapter.name:<20} {g.points:>4}/{g.max_points:<4} {label}")
-    lines.append(f"  {'total':<20} {result.points:>4}/{result.max_points:<4}")
+    bonus = sum(g.bonus_points for g in result.chapters)
+    lines.append(f"  {'total':<20} {result.points:>4}/{result.max_points:<4}"
+                 + (f" ({bonus} of them bonus)" if bonus else ""))
     for note in result.notes:
         lines.append(f"  note: {note}")
     if result.error:
@@ -318,7 +339,7 @@ def results_json(result):
     tests = []
     for g in result.chapters:
         if g.status == "graded":
-            tests += [test_entry(o, g.chapter) for o in g.outcomes]
+            tests += [test_entry(o, g) for o in g.outcomes]
         else:
             tests.append(chapter_entry(g))
     if result.error:
@@ -340,6 +361,8 @@ def results_json(result):
             "max_score": result.max_points,
             "chapters": {g.chapter.name: {"status": g.status, "points": g.points,
                                           "max_points": g.max_points,
+                                          "bonus_points": g.bonus_points,
+                                          "bonus_max_points": g.bonus_max_points,
                                           "submitted": g.submitted} for g in result.chapters},
             "notes": result.notes,
             "error": result.error,
