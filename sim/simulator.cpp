@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace wb::sim {
 
@@ -396,7 +397,113 @@ void Simulator::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen:
   if (damping_term_) a -= scene_.damping * v;
 }
 
-void Simulator::explicit_step() {
+namespace {
+
+// The four passes of rk4_nystrom_step over the n coordinates, each after a force evaluation f:
+// a = w f (+ g), f = 0, then that stage's own update. Restrict parameters (the arrays are
+// separate) let GCC vectorise them; gravity is a template parameter so that Skips::zero_gravity
+// leaves out its term without a test per coordinate.
+template <bool gravity>
+inline double acceleration(const double* w, const double* g, const double* f, Eigen::Index i) {
+  if constexpr (gravity) return w[i] * f[i] + g[i];
+  return w[i] * f[i];
+}
+
+// a1 = M^-1 f(q) (+ g); qt = q + h/2 v
+template <bool gravity>
+void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+                   double* __restrict f, const double* __restrict q, const double* __restrict v,
+                   double* __restrict a1, double* __restrict qt) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    a1[i] = acceleration<gravity>(w, g, f, i);
+    f[i] = 0;
+    qt[i] = q[i] + (h / 2) * v[i];
+  }
+}
+
+// a2 = M^-1 f(qt) (+ g); qt = q + h/2 v + h^2/4 a1
+template <bool gravity>
+void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+                   double* __restrict f, const double* __restrict a1, double* __restrict a2,
+                   double* __restrict qt) {
+  const double hh4 = h * h / 4;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    a2[i] = acceleration<gravity>(w, g, f, i);
+    f[i] = 0;
+    qt[i] += hh4 * a1[i];
+  }
+}
+
+// a3 = M^-1 f(qt) (+ g); qt = q + h v + h^2/2 a2
+template <bool gravity>
+void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+                   double* __restrict f, const double* __restrict q, const double* __restrict v,
+                   const double* __restrict a2, double* __restrict a3, double* __restrict qt) {
+  const double hh2 = h * h / 2;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    a3[i] = acceleration<gravity>(w, g, f, i);
+    f[i] = 0;
+    qt[i] = q[i] + h * v[i] + hh2 * a2[i];
+  }
+}
+
+// a4 = M^-1 f(qt) (+ g); q += h v + h^2/6 (a1 + a2 + a3); v += h/6 (a1 + 2 a2 + 2 a3 + a4);
+// returns T = 1/2 v^T M v
+template <bool gravity>
+double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+                     double* __restrict f, const double* __restrict m, const double* __restrict a1,
+                     const double* __restrict a2, const double* __restrict a3, double* __restrict q,
+                     double* __restrict v) {
+  const double hh6 = h * h / 6;
+  double T = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double a4 = acceleration<gravity>(w, g, f, i);
+    f[i] = 0;
+    q[i] += h * v[i] + hh6 * (a1[i] + a2[i] + a3[i]);
+    v[i] += (h / 6) * (a1[i] + 2 * a2[i] + 2 * a3[i] + a4);
+    T += m[i] * v[i] * v[i];
+  }
+  return 0.5 * T;
+}
+
+template <bool gravity, typename Forces>
+double rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, const double* m,
+                   double* f, double* q, double* v, double* qt, double* a1, double* a2, double* a3,
+                   Forces&& forces) {
+  forces(q, f);
+  nystrom_pass1<gravity>(n, h, w, g, f, q, v, a1, qt);
+  forces(qt, f);
+  nystrom_pass2<gravity>(n, h, w, g, f, a1, a2, qt);
+  forces(qt, f);
+  nystrom_pass3<gravity>(n, h, w, g, f, q, v, a2, a3, qt);
+  forces(qt, f);
+  return nystrom_pass4<gravity>(n, h, w, g, f, m, a1, a2, a3, q, v);
+}
+
+}  // namespace
+
+// RK4 in its Runge-Kutta-Nystrom form (eq. 4.3 with a force independent of v, as the branch of
+// explicit_step below), each stage's vector arithmetic in ONE pass over the coordinates: the
+// pass after a force evaluation turns f into a_i = M^-1 f + g, zeroes f for the next
+// evaluation and writes the next stage position; the last one updates q and v from a_1..a_4
+// and sums the kinetic energy for the divergence check. No temporaries, no separate zeroing,
+// inverse-mass or gravity passes, 12 arrays written per step (the passes are bound by their
+// stores). Returns T = 1/2 v^T M v after the step. f_ is zero on entry and on exit.
+double Simulator::rk4_nystrom_step() {
+  const SpringSet& springs = scene_.springs;
+  const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
+  const auto nonlinear = [&springs](const double* x, double* f) { add_spring_forces(springs, x, f); };
+  const auto run = [&](auto gravity, const auto& forces) {
+    return rk4_nystrom<decltype(gravity)::value>(q_.size(), scene_.dt, w3_.data(), g3_.data(),
+                                                 m3_.data(), f_.data(), q_.data(), v_.data(),
+                                                 qt_.data(), a1_.data(), a2_.data(), a3_.data(),
+                                                 forces);
+  };
+  if (gravity_term_) return linear_ ? run(std::true_type{}, linear) : run(std::true_type{}, nonlinear);
+  return linear_ ? run(std::false_type{}, linear) : run(std::false_type{}, nonlinear);
+}
+
+double Simulator::explicit_step() {
   const double h = scene_.dt;
   Eigen::VectorXd &q = q_, &v = v_;
   switch (scene_.integrator) {
@@ -441,7 +548,9 @@ void Simulator::explicit_step() {
         q += (h / 6) * f_;
       } else {
         // Runge-Kutta-Nystrom form: with a force independent of v, the stage velocities are
-        // v + c h a_i, so the stage positions follow from q, v and the a_i directly.
+        // v + c h a_i, so the stage positions follow from q, v and the a_i directly. Without
+        // the stiffness (Skips::stiffness on) this is rk4_nystrom_step, fused into 4 passes.
+        if (!imp_) return rk4_nystrom_step();
         accel(q, v, a1_);
         qt_ = q + (h / 2) * v;
         accel(qt_, v, a2_);
@@ -455,6 +564,7 @@ void Simulator::explicit_step() {
       break;
     case Integrator::linearly_implicit: break;
   }
+  return kinetic();
 }
 
 void Simulator::implicit_step() {
@@ -623,16 +733,18 @@ double Simulator::last_residual() const {
   return r.norm() / s.ldl.b.norm();
 }
 
-void Simulator::check_divergence() {
-  // One pass: a non-finite q makes the forces, hence v and T, non-finite too (q+ = q + dt v+).
-  const double T = 0.5 * m3_.dot(v_.cwiseAbs2());
+double Simulator::kinetic() const { return 0.5 * m3_.dot(v_.cwiseAbs2()); }
+
+void Simulator::check_divergence(double T) {
+  // T alone: a non-finite q makes the forces, hence v and T, non-finite too (q+ = q + dt v+).
   if (!(T <= energy_limit_))
     throw Diverged(name(scene_.integrator), steps_, scene_.dt, stable_dt_bound());
 }
 
 void Simulator::step() {
+  double T = 0;  // the kinetic energy after the step
   if (is_explicit(scene_.integrator)) {
-    explicit_step();
+    T = explicit_step();
   } else {
     const bool trial = scene_.solver == Solver::automatic && steps_ < 9;
     const Clock::time_point t0 = trial ? Clock::now() : Clock::time_point{};
@@ -651,10 +763,11 @@ void Simulator::step() {
         s.use_other = pick == 2;
       }
     }
+    T = kinetic();
   }
   ++steps_;
   ++times_.steps;
-  check_divergence();
+  check_divergence(T);
 }
 
 // Backward Euler's velocity u = v+ makes M (u - v) = dt f(q + dt u) - dt alpha M u; it is the

@@ -162,9 +162,11 @@ class Simulator {
   mutable double stable_dt_ = -1, omega_ = -1;
 
   void accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a);
-  void explicit_step();
+  double explicit_step();      // returns T after the step
+  double rk4_nystrom_step();   // RK4 without velocity stages, fused passes; returns T
   void implicit_step();
-  void check_divergence();
+  double kinetic() const;      // T = 1/2 v^T M v
+  void check_divergence(double T);
   void newton_safeguard(double energy_before);
   Eigen::VectorXd q_old_, v_old_, du_, xt_;  // the energy safeguard's vectors
 };

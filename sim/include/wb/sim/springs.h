@@ -14,6 +14,10 @@
 #include <cmath>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace wb::sim {
 
 /// The springs of a mesh as plain arrays (structure of arrays). Rest lengths may be 0 here
@@ -37,15 +41,55 @@ enum class Hessian {
 };
 
 /// f += the spring forces at q (eq. 6.4): f_a -= k (l - l0) u, f_b += k (l - l0) u.
+///
+/// Two passes over blocks of springs, the same arithmetic as the one-loop form
+///   d = x_b - x_a, l = |d|, c = k (l - l0) / l, f_a += c d, f_b -= c d
+/// (bit for bit: each spring's c d is computed with the same operations, and the second pass
+/// adds them in spring order). The first pass computes c d of two springs at once (SSE2, part of
+/// every x86-64 CPU: the square root and the division, the slowest operations, on two lanes);
+/// it only reads q, so it has no dependency between springs. The second pass adds the forces
+/// to the end points, one spring after the other, as the one-loop form does.
 inline void add_spring_forces(const SpringSet& s, const double* q, double* f) {
+  constexpr int block = 32;
+  alignas(16) double Fx[block], Fy[block], Fz[block];  // c d of the block's springs
   const int n = s.size();
-  for (int j = 0; j < n; ++j) {
-    const int a = 3 * s.a[j], b = 3 * s.b[j];
-    const double dx = q[b] - q[a], dy = q[b + 1] - q[a + 1], dz = q[b + 2] - q[a + 2];
-    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double c = s.k[j] * (l - s.l0[j]) / l;  // k (l - l0) / l: the force along dx
-    f[a] += c * dx, f[a + 1] += c * dy, f[a + 2] += c * dz;
-    f[b] -= c * dx, f[b + 1] -= c * dy, f[b + 2] -= c * dz;
+  const int* A = s.a.data();
+  const int* B = s.b.data();
+  const double* K = s.k.data();
+  const double* L0 = s.l0.data();
+  for (int j0 = 0; j0 < n; j0 += block) {
+    const int m = n - j0 < block ? n - j0 : block;
+    int i = 0;
+#if defined(__SSE2__)
+    const auto pair = [](const double* p0, const double* p1) { return _mm_loadh_pd(_mm_load_sd(p0), p1); };
+    for (; i + 2 <= m; i += 2) {
+      const int j = j0 + i;
+      const double *a0 = q + 3 * A[j], *a1 = q + 3 * A[j + 1];
+      const double *b0 = q + 3 * B[j], *b1 = q + 3 * B[j + 1];
+      const __m128d dx = _mm_sub_pd(pair(b0, b1), pair(a0, a1));
+      const __m128d dy = _mm_sub_pd(pair(b0 + 1, b1 + 1), pair(a0 + 1, a1 + 1));
+      const __m128d dz = _mm_sub_pd(pair(b0 + 2, b1 + 2), pair(a0 + 2, a1 + 2));
+      const __m128d l = _mm_sqrt_pd(
+          _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
+      const __m128d c = _mm_div_pd(_mm_mul_pd(_mm_loadu_pd(K + j), _mm_sub_pd(l, _mm_loadu_pd(L0 + j))), l);
+      _mm_store_pd(Fx + i, _mm_mul_pd(c, dx));
+      _mm_store_pd(Fy + i, _mm_mul_pd(c, dy));
+      _mm_store_pd(Fz + i, _mm_mul_pd(c, dz));
+    }
+#endif
+    for (; i < m; ++i) {
+      const int j = j0 + i, a = 3 * A[j], b = 3 * B[j];
+      const double dx = q[b] - q[a], dy = q[b + 1] - q[a + 1], dz = q[b + 2] - q[a + 2];
+      const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double c = K[j] * (l - L0[j]) / l;  // k (l - l0) / l: the force along dx
+      Fx[i] = c * dx, Fy[i] = c * dy, Fz[i] = c * dz;
+    }
+    for (i = 0; i < m; ++i) {
+      double* fa = f + 3 * A[j0 + i];
+      double* fb = f + 3 * B[j0 + i];
+      fa[0] += Fx[i], fa[1] += Fy[i], fa[2] += Fz[i];
+      fb[0] -= Fx[i], fb[1] -= Fy[i], fb[2] -= Fz[i];
+    }
   }
 }
 
