@@ -117,7 +117,7 @@ AdaptiveNystrom::AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, doub
   for (Eigen::Index p = 0; p < scene.pinned.size(); ++p)
     w3_.segment<3>(3 * scene.pinned[p]).setZero(), g3_.segment<3>(3 * scene.pinned[p]).setZero();
   a_.setZero(3 * n, s);
-  qt_.setZero(3 * n), q_new_.setZero(3 * n), v_new_.setZero(3 * n);
+  qt_.setZero(3 * n), q_new_.setZero(3 * n), v_new_.setZero(3 * n), eq_.setZero(3 * n), ev_.setZero(3 * n);
   const Eigen::VectorXd q0 = flatten(scene.X);
   set_state(q0, Eigen::VectorXd::Zero(3 * n));
 }
@@ -150,27 +150,22 @@ double AdaptiveNystrom::attempt(double h) {
   const int s = pair_.stages();
   const double h2 = h * h;
   if (!a1_valid_) accel(q_, a_.col(0)), a1_valid_ = true;
-  for (int i = 1; i < s; ++i) {  // Q_i = q + c_i h v + h^2 sum_j (A^2)_ij a_j
+  for (int i = 1; i < s; ++i) {  // Q_i = q + c_i h v + h^2 sum_j (A^2)_ij a_j: one matrix-vector product
     qt_ = q_ + (c_[i] * h) * v_;
-    for (int j = 0; j < i; ++j)
-      if (A2t_(j, i) != 0) qt_ += (h2 * A2t_(j, i)) * a_.col(j);
+    qt_.noalias() += h2 * (a_.leftCols(i) * A2t_.col(i).head(i));
     accel(qt_, a_.col(i));
   }
   q_new_ = q_ + h * v_;
+  q_new_.noalias() += h2 * (a_ * bA_);
   v_new_ = v_;
-  for (int j = 0; j < s; ++j) {
-    if (bA_[j] != 0) q_new_ += (h2 * bA_[j]) * a_.col(j);
-    if (b_[j] != 0) v_new_ += (h * b_[j]) * a_.col(j);
-  }
+  v_new_.noalias() += h * (a_ * b_);
   // the error estimate y - yhat, scaled coordinate by coordinate: RMS over the 6n of them
-  double sum = 0;
-  for (Eigen::Index r = 0; r < q_.size(); ++r) {
-    double eq = h * e_sum_ * v_[r], ev = 0;
-    for (int j = 0; j < s; ++j) eq += h2 * eA_[j] * a_(r, j), ev += h * e_[j] * a_(r, j);
-    const double sq = tol_ * (1 + std::max(std::abs(q_[r]), std::abs(q_new_[r])));
-    const double sv = tol_ * (1 + std::max(std::abs(v_[r]), std::abs(v_new_[r])));
-    sum += (eq / sq) * (eq / sq) + (ev / sv) * (ev / sv);
-  }
+  eq_ = (h * e_sum_) * v_;
+  eq_.noalias() += h2 * (a_ * eA_);
+  ev_.noalias() = h * (a_ * e_);
+  const double sum =
+      (eq_.array() / (tol_ * (1 + q_.array().abs().max(q_new_.array().abs())))).square().sum() +
+      (ev_.array() / (tol_ * (1 + v_.array().abs().max(v_new_.array().abs())))).square().sum();
   const double err = std::sqrt(sum / static_cast<double>(2 * q_.size()));
   return std::isfinite(err) ? err : std::numeric_limits<double>::infinity();
 }

@@ -80,7 +80,7 @@ class AdaptiveNystrom {
   Eigen::VectorXd c_, bA_, b_, eA_, e_; // c = A 1, b^T A, b, (b - bhat)^T A, b - bhat
   double e_sum_ = 0;                    // sum(b - bhat): the h v term of the position error
   Eigen::VectorXd w3_, g3_;             // per coordinate: inverse mass and g (0 at pins)
-  Eigen::VectorXd q_, v_, qt_, q_new_, v_new_;
+  Eigen::VectorXd q_, v_, qt_, q_new_, v_new_, eq_, ev_;  // eq_, ev_: the error estimate
   Eigen::MatrixXd a_;                   // 3n x s: the stage accelerations
   bool a1_valid_ = false;               // a_.col(0) = a(q_)
   double t_ = 0, h_ = 0;
