@@ -2,7 +2,10 @@
 // chapter's code: the harmonic oscillator (closed-form oracles), n independent oscillators with
 // different masses, and a damped spring with a cubic term (nonlinear, with a velocity-dependent
 // force), each also as a GSL system for reference trajectories; plus the step-halving sweep
-// that measures an order of convergence, and the one-step matrix of a linear method.
+// that measures an order of convergence, and the one-step matrix of a linear method. The tests
+// that several methods share (energy factor per step, growth at every step size, order on the
+// spring and on the cubic spring, each mass its own force) are written once here, as
+// expect_* helpers taking the step function, its closed form and the hint.
 #pragma once
 
 #include "compare.h"
@@ -22,6 +25,11 @@ namespace wb::test {
 /// A state of one degree of freedom.
 inline State state(double q, double v) {
   return State(VectorXd::Constant(1, q), VectorXd::Constant(1, v));
+}
+
+/// "q = ..., v = ..." of a state of one degree of freedom, for failure messages.
+inline std::string state_text(const State& y) {
+  return "q = " + fmt(y.q[0]) + ", v = " + fmt(y.v[0]);
 }
 
 /// n independent springs: m_i qddot_i = -k_i q_i.
@@ -68,6 +76,55 @@ void expect_each_mass_divides_its_own_force(StepFn&& step, double h, Factor&& fa
                                " (m = " + fmt(m[i]) + ", k = " + fmt(k[i]) + "), expected " +
                                factor_text + " with z = " + fmt(z),
                            factor(z), dof_energy(m, k, y, i) / E[i], 1e-12, 1.0, hint));
+    }
+  }
+}
+
+/// Runs 25 steps of `step` on the harmonic oscillator m = 2.5, k = 10 (w = 2) from
+/// (q, v) = (1.3, -0.4) at each z in zs (h = z / w), and checks the energy factor E(y+)/E(y) of
+/// every step against factor(z), the method's closed form |R(iz)|^2 on the spring.
+template <class StepFn, class Factor>
+void expect_energy_factor_each_step(StepFn&& step, const std::vector<double>& zs,
+                                    Factor&& factor, const std::string& factor_text,
+                                    const std::string& hint) {
+  const double m = 2.5, k = 10.0, w = 2.0;
+  const Dynamics d = oscillator(m, k);
+  for (double z : zs) {
+    const double h = z / w;
+    State y = state(1.3, -0.4);
+    Workspace ws(1);
+    for (int n = 1; n <= 25; ++n) {
+      const double E = oscillator_energy(m, k, y);
+      const std::string from = state_text(y);
+      step(d, h, y, ws);
+      const std::string what = "energy factor per step E(y+)/E(y), expected " + factor_text +
+                               " (z = h w = " + fmt(z) + "; m = " + fmt(m) + ", k = " + fmt(k) +
+                               ", h = " + fmt(h) + ", step " + std::to_string(n) + " from " +
+                               from + ")";
+      ASSERT_TRUE(near_rel(what, factor(z), oscillator_energy(m, k, y) / E, 1e-12, 1.0, hint));
+    }
+  }
+}
+
+/// Runs up to 100 steps of `step` on the spring m = 1.5, k = 6 (w = 2) from (q, v) = (0.7, 1.1)
+/// at z = h w from 0.01 to 10, and checks that the energy grows at every step (until it passes
+/// 1e200), as it must for a method whose factor per step |R(iz)|^2 = factor_text is above 1.
+template <class StepFn>
+void expect_energy_grows_at_every_step_size(StepFn&& step, const std::string& method,
+                                            const std::string& factor_text,
+                                            const std::string& hint) {
+  const double m = 1.5, k = 6.0, w = 2.0;
+  const Dynamics d = oscillator(m, k);
+  for (double z : {0.01, 0.1, 1.0, 3.0, 10.0}) {
+    State y = state(0.7, 1.1);
+    Workspace ws(1);
+    for (int n = 1; n <= 100 && oscillator_energy(m, k, y) < 1e200; ++n) {
+      const double E = oscillator_energy(m, k, y);
+      step(d, z / w, y, ws);
+      ASSERT_GT(oscillator_energy(m, k, y), E)
+          << method << " is unstable at every step size on an undamped spring (|R(iz)|^2 = "
+          << factor_text << " > 1): the energy must grow at every step, but at z = h w = "
+          << fmt(z) << " it did not grow at step " << n << "\n  hint: " << hint;
     }
   }
 }
@@ -162,6 +219,39 @@ inline ::testing::AssertionResult has_order(const std::string& what, const Sweep
   return ::testing::AssertionSuccess();
 }
 
+/// The order of convergence of `step` on the spring m = 2, k = 3 from (q, v) = (1.5, -0.8) at
+/// t = 10 (errors against GSL rk8pd, dt0 halved levels - 1 times) is `order`.
+template <class StepFn>
+void expect_order_on_the_spring(StepFn&& step, const std::string& method, double order,
+                                double dt0, int levels, const std::string& hint) {
+  const double m = 2.0, k = 3.0, T = 10.0;
+  const Dynamics d = oscillator(m, k);
+  const State y0 = state(1.5, -0.8);
+  const Eigen::Vector2d ref =
+      gsl_solve_at(oscillator_ode(m, k), Eigen::Vector2d(1.5, -0.8), 0.0, T);
+  const Sweep s = sweep([&](double dt, long n) { return run(step, d, y0, dt, n); }, ref, T,
+                        dt0, levels);
+  const std::string what =
+      method + " on the spring m = " + fmt(m) + ", k = " + fmt(k) + " at t = " + fmt(T);
+  EXPECT_TRUE(has_order(what, s, order, hint));
+}
+
+/// The same on the damped cubic spring m = 0.8, k = 2, c = 1.5, b = 0.3 from
+/// (q, v) = (1.2, -0.5) at t = 5: a nonlinear force that depends on the velocity too.
+template <class StepFn>
+void expect_order_on_the_cubic_spring(StepFn&& step, const std::string& method, double order,
+                                      double dt0, int levels, const std::string& hint) {
+  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
+  const double T = 5.0;
+  const Dynamics d = p.dynamics();
+  const State y0 = state(1.2, -0.5);
+  const Eigen::Vector2d ref = gsl_solve_at(p.ode(), Eigen::Vector2d(1.2, -0.5), 0.0, T);
+  const Sweep s = sweep([&](double dt, long n) { return run(step, d, y0, dt, n); }, ref, T,
+                        dt0, levels);
+  const std::string what = method + " on " + p.describe() + " at t = " + fmt(T);
+  EXPECT_TRUE(has_order(what, s, order, hint));
+}
+
 /// The 2x2 matrix S of a linear one-step map (q, v) -> (q+, v+) = S (q, v), column by column.
 template <class OneStep>
 Eigen::Matrix2d one_step_matrix(OneStep&& one_step) {
@@ -169,10 +259,6 @@ Eigen::Matrix2d one_step_matrix(OneStep&& one_step) {
   const State a = one_step(state(1.0, 0.0)), b = one_step(state(0.0, 1.0));
   S << a.q[0], b.q[0], a.v[0], b.v[0];
   return S;
-}
-
-inline std::string state_text(const State& y) {
-  return "q = " + fmt(y.q[0]) + ", v = " + fmt(y.v[0]);
 }
 
 }  // namespace wb::test

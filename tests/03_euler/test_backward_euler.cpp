@@ -21,20 +21,9 @@ wb::State step(const wb::Dynamics& d, wb::State y, double h) {
 }  // namespace
 
 WB_TEST(BackwardEuler, EnergyShrinksByOneOverOnePlusZSquaredEachStep, 2, "backward_euler_step") {
-  const double m = 2.5, k = 10.0, w = 2.0;
-  const wb::Dynamics d = oscillator(m, k);
-  for (double z : {0.1, 0.5, 1.5, 8.0}) {
-    wb::State y = state(1.3, -0.4);
-    for (int n = 1; n <= 25; ++n) {
-      const wb::State next = step(d, y, z / w);
-      ASSERT_TRUE(near_rel("energy factor per step E(y+)/E(y), expected 1 / (1 + z^2) (z = h w "
-                           "= " + fmt(z) + "; m = 2.5, k = 10, step " + std::to_string(n) +
-                               " from " + state_text(y) + ")",
-                           1 / (1 + z * z), oscillator_energy(m, k, next) / oscillator_energy(m, k, y),
-                           1e-12, 1.0, kLinearFormHint));
-      y = next;
-    }
-  }
+  expect_energy_factor_each_step(
+      wb::backward_euler_step, {0.1, 0.5, 1.5, 8.0}, [](double z) { return 1 / (1 + z * z); },
+      "1 / (1 + z^2)", kLinearFormHint);
 }
 
 WB_TEST(BackwardEuler, SolvesTheImplicitEquationsOfACoupledLinearSystem, 3,
@@ -82,29 +71,15 @@ WB_TEST(BackwardEuler, OneStepMapHasDeterminantOneOverOnePlusZSquared, 1,
 }
 
 WB_TEST(BackwardEuler, ConvergesWithOrderOneOnTheSpring, 1, "backward_euler_step") {
-  const double m = 2.0, k = 3.0, T = 10.0;
-  const wb::Dynamics d = oscillator(m, k);
-  const wb::State y0 = state(1.5, -0.8);
-  const Eigen::Vector2d ref =
-      wb::test::gsl_solve_at(oscillator_ode(m, k), Eigen::Vector2d(1.5, -0.8), 0.0, T);
-  const Sweep s = sweep([&](double dt, long n) { return run(wb::backward_euler_step, d, y0, dt, n); },
-                        ref, T, 2e-3, 4);
-  EXPECT_TRUE(has_order("backward Euler on the spring m = 2, k = 3 at t = 10", s, 1.0,
-                        kLinearFormHint));
+  expect_order_on_the_spring(wb::backward_euler_step, "backward Euler", 1.0, 2e-3, 4,
+                             kLinearFormHint);
 }
 
 WB_TEST(BackwardEuler, ConvergesWithOrderOneOnADampedCubicSpring, 2, "backward_euler_step") {
-  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
-  const double T = 5.0;
-  const wb::Dynamics d = p.dynamics();
-  const wb::State y0 = state(1.2, -0.5);
-  const Eigen::Vector2d ref = wb::test::gsl_solve_at(p.ode(), Eigen::Vector2d(1.2, -0.5), 0.0, T);
-  const Sweep s = sweep([&](double dt, long n) { return run(wb::backward_euler_step, d, y0, dt, n); },
-                        ref, T, 2e-3, 4);
-  EXPECT_TRUE(has_order("backward Euler on " + p.describe() + " at t = 5", s, 1.0,
-                        "a nonlinear force is not K q: linearise it, f(q) ~ K q + c with "
-                        "c = f(q^t) - K q^t, and keep c on the right-hand side (dt M^-1 c in the "
-                        "velocity rows)"));
+  expect_order_on_the_cubic_spring(
+      wb::backward_euler_step, "backward Euler", 1.0, 2e-3, 4,
+      "a nonlinear force is not K q: linearise it, f(q) ~ K q + c with c = f(q^t) - K q^t, and "
+      "keep c on the right-hand side (dt M^-1 c in the velocity rows)");
 }
 
 WB_TEST(BackwardEuler, DecaysAtEveryStepSize, 1, "backward_euler_step") {

@@ -65,16 +65,8 @@ WB_TEST(SymplecticEuler, OneStepMapHasDeterminantOne, 1, "symplectic_euler_step"
 }
 
 WB_TEST(SymplecticEuler, ConvergesWithOrderOneOnTheSpring, 1, "symplectic_euler_step") {
-  const double m = 2.0, k = 3.0, T = 10.0;
-  const wb::Dynamics d = oscillator(m, k);
-  const wb::State y0 = state(1.5, -0.8);
-  const Eigen::Vector2d ref =
-      wb::test::gsl_solve_at(oscillator_ode(m, k), Eigen::Vector2d(1.5, -0.8), 0.0, T);
-  const Sweep s = sweep(
-      [&](double dt, long n) { return run(wb::symplectic_euler_step, d, y0, dt, n); }, ref, T,
-      2e-3, 4);
-  EXPECT_TRUE(has_order("symplectic Euler on the spring m = 2, k = 3 at t = 10", s, 1.0,
-                        kOrderHint));
+  expect_order_on_the_spring(wb::symplectic_euler_step, "symplectic Euler", 1.0, 2e-3, 4,
+                             kOrderHint);
 }
 
 WB_TEST(SymplecticEuler, IsBoundedBelowZEqualsTwoAndGrowsAbove, 2, "symplectic_euler_step") {
@@ -114,16 +106,8 @@ WB_TEST(SymplecticEuler, IsBoundedBelowZEqualsTwoAndGrowsAbove, 2, "symplectic_e
 }
 
 WB_TEST(SymplecticEuler, ConvergesWithOrderOneOnADampedCubicSpring, 2, "symplectic_euler_step") {
-  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
-  const double T = 5.0;
-  const wb::Dynamics d = p.dynamics();
-  const wb::State y0 = state(1.2, -0.5);
-  const Eigen::Vector2d ref = wb::test::gsl_solve_at(p.ode(), Eigen::Vector2d(1.2, -0.5), 0.0, T);
-  const Sweep s = sweep(
-      [&](double dt, long n) { return run(wb::symplectic_euler_step, d, y0, dt, n); }, ref, T,
-      2e-3, 4);
-  EXPECT_TRUE(has_order("symplectic Euler on " + p.describe() + " at t = 5", s, 1.0,
-                        std::string(kOrderHint) + "; the force takes (q^t, v^t)"));
+  expect_order_on_the_cubic_spring(wb::symplectic_euler_step, "symplectic Euler", 1.0, 2e-3, 4,
+                                   std::string(kOrderHint) + "; the force takes (q^t, v^t)");
 }
 
 WB_TEST(SymplecticEuler, KicksEachDegreeOfFreedomWithItsOwnMass, 1, "symplectic_euler_step") {

@@ -22,47 +22,19 @@ double rk4_energy_factor(double z) {
 }  // namespace
 
 WB_TEST(RK4, EnergyChangesBy1MinusZ6Over72PlusZ8Over576EachStep, 3, "rk4_step") {
-  const double m = 2.5, k = 10.0, w = 2.0;
-  const wb::Dynamics d = oscillator(m, k);
-  for (double z : {0.1, 0.5, 1.5, 2.5}) {
-    const double h = z / w;
-    wb::State y = state(1.3, -0.4);
-    wb::Workspace ws(1);
-    for (int n = 1; n <= 25; ++n) {
-      const double E = oscillator_energy(m, k, y);
-      const std::string from = state_text(y);
-      wb::rk4_step(d, h, y, ws);
-      ASSERT_TRUE(near_rel("energy factor per step E(y+)/E(y), expected 1 - z^6/72 + z^8/576 "
-                           "(z = h w = " + fmt(z) + "; m = 2.5, k = 10, h = " + fmt(h) +
-                               ", step " + std::to_string(n) + " from " + from + ")",
-                           rk4_energy_factor(z), oscillator_energy(m, k, y) / E, 1e-12, 1.0,
-                           kRk4Hint));
-    }
-  }
+  expect_energy_factor_each_step(wb::rk4_step, {0.1, 0.5, 1.5, 2.5}, rk4_energy_factor,
+                                 "1 - z^6/72 + z^8/576", kRk4Hint);
 }
 
 WB_TEST(RK4, ConvergesWithOrderFourOnTheSpring, 2, "rk4_step") {
-  const double m = 2.0, k = 3.0, T = 10.0;
-  const wb::Dynamics d = oscillator(m, k);
-  const wb::State y0 = state(1.5, -0.8);
-  const Eigen::Vector2d ref =
-      wb::test::gsl_solve_at(oscillator_ode(m, k), Eigen::Vector2d(1.5, -0.8), 0.0, T);
-  const Sweep s =
-      sweep([&](double dt, long n) { return run(wb::rk4_step, d, y0, dt, n); }, ref, T, 0.1, 4);
-  EXPECT_TRUE(has_order("RK4 on the spring m = 2, k = 3 at t = 10", s, 4.0, kRk4Hint));
+  expect_order_on_the_spring(wb::rk4_step, "RK4", 4.0, 0.1, 4, kRk4Hint);
 }
 
 WB_TEST(RK4, ConvergesWithOrderFourOnADampedCubicSpring, 2, "rk4_step") {
-  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
-  const double T = 5.0;
-  const wb::Dynamics d = p.dynamics();
-  const wb::State y0 = state(1.2, -0.5);
-  const Eigen::Vector2d ref = wb::test::gsl_solve_at(p.ode(), Eigen::Vector2d(1.2, -0.5), 0.0, T);
-  const Sweep s =
-      sweep([&](double dt, long n) { return run(wb::rk4_step, d, y0, dt, n); }, ref, T, 0.025, 3);
-  EXPECT_TRUE(has_order("RK4 on " + p.describe() + " at t = 5", s, 4.0,
-                        std::string(kRk4Hint) + "; each slope takes the whole trial state, its "
-                                                "velocity too (the force here depends on v)"));
+  expect_order_on_the_cubic_spring(wb::rk4_step, "RK4", 4.0, 0.025, 3,
+                                   std::string(kRk4Hint) + "; each slope takes the whole trial "
+                                                           "state, its velocity too (the force "
+                                                           "here depends on v)");
 }
 
 WB_TEST(RK4, IsBoundedAtZ282AndGrowsAtZ29, 2, "rk4_step") {
