@@ -9,6 +9,8 @@
 //   odeint runge_kutta4 do_step in a loop, std::array<double, 2> / std::vector<double>
 //   GSL rk4             gsl_odeiv2_driver_apply_fixed_step (GSL's rk4 also estimates its
 //                       error by step doubling: three RK4 steps' work per step)
+// On the chain the force evaluation alone is timed in the same rounds, to split each per-step
+// time into forces and overhead, and to say what the <= 0.1x GSL goal would need of the kernel.
 #include "chapter_paths.h"
 #include "gsl_runner.h"
 #include "harness.h"
@@ -53,6 +55,9 @@ int main(int argc, char** argv) {
   Table goals({"problem", "wb best / odeint", "goal", "wb best / GSL", "goal"});
   const int reps = opt.quick ? 1 : 5;  // runs per timed sample
   double gsl_evaluations = 0, gsl_evaluations_chain = 0;  // GSL rk4's force evaluations per step
+  // The chain's time budget: one force evaluation alone, and the per-step times it explains.
+  double t_force = 0, t_chain_wb = 0, t_chain_od = 0, t_chain_gsl = 0;
+  int chain_springs = 0;
 
   // --- the 1D spring: h = 0.01, q0 = 2, v0 = 0
   {
@@ -164,11 +169,30 @@ int main(int argc, char** argv) {
     cases.push_back({"GSL rk4", [&] {
                        for (int r = 0; r < reps; ++r) gsl.run(y0, gs);
                      }, static_cast<double>(N * reps), {}});
+    // The force evaluation alone (what every implementation above calls 4 times per step, GSL
+    // 11.5): sim::add_spring_forces at a state of the run, timed in the same rounds. Not a row of
+    // the table: it only splits each per-step time into forces and the integrator's overhead.
+    Eigen::VectorXd q_mid = y0.head(n), f_force = Eigen::VectorXd::Zero(n);
+    {
+      sim::Simulator M(scene);
+      M.run(N / 2);
+      q_mid = M.q();
+    }
+    const long force_calls = 4 * N;
+    cases.push_back({"force evaluation alone", [&] {
+                       for (int r = 0; r < reps; ++r) {
+                         f_force.setZero();
+                         for (long k = 0; k < force_calls; ++k)
+                           sim::add_spring_forces(scene.springs, q_mid.data(), f_force.data());
+                       }
+                     }, static_cast<double>(force_calls * reps), {}});
     std::cout << "chain: " << N << " steps per run ..." << std::endl;
     run_rounds(cases, opt.rounds);
     const Eigen::VectorXd* finals[] = {&ch, &fast, &general, &od, &gs};
     const double t_od = cases[3].min(), t_gsl = cases[4].min();
-    for (std::size_t i = 0; i < cases.size(); ++i) {
+    chain_springs = scene.springs.size();
+    t_force = cases[5].min(), t_chain_wb = cases[1].min(), t_chain_od = t_od, t_chain_gsl = t_gsl;
+    for (std::size_t i = 0; i < 5; ++i) {
       const double diff = (*finals[i] - od).cwiseAbs().maxCoeff();
       csv << "chain" << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
       csv.end_row();
@@ -180,7 +204,7 @@ int main(int argc, char** argv) {
     const double best = std::min(cases[0].min(), cases[1].min());
     goals.add({"chain", ratio(best / t_od), best <= 0.8 * t_od ? "<= 0.8x: met" : "<= 0.8x: NOT met",
                ratio(best / t_gsl), best <= 0.1 * t_gsl ? "<= 0.1x: met" : "<= 0.1x: NOT met"});
-    sink = fast[0] + ch[0] + general[0] + gs[0];
+    sink = fast[0] + ch[0] + general[0] + gs[0] + f_force[3];
   }
   report.text("Time per step: minimum over " + std::to_string(opt.rounds) +
               " interleaved rounds (median beside it). Spring: h = 0.01, q0 = 2, v0 = 0; chain: "
@@ -193,5 +217,43 @@ int main(int argc, char** argv) {
   report.text("Force evaluations per step: 4 for every RK4 here but GSL's, which makes " +
               num(gsl_evaluations, 3) + " on the spring and " + num(gsl_evaluations_chain, 3) +
               " on the chain (its rk4 estimates its error by step doubling, even at a fixed step).");
+
+  // Where the chain's time goes, and why the 0.1x GSL goal is out of reach with the same
+  // force code: every RK4 pays 4 F (F = one force evaluation), GSL e F with e = 11.5, so with
+  // the overheads O (everything but the forces) the ratio is (4 F + O_wb) / (e F + O_gsl),
+  // which is >= 4 F / (e F + O_gsl) however small O_wb gets.
+  const double e = gsl_evaluations_chain, F = t_force;
+  const double o_wb = t_chain_wb - 4 * F, o_od = t_chain_od - 4 * F, o_gsl = t_chain_gsl - e * F;
+  Table budget({"chain, per step", "forces", "overhead", "total"});
+  budget.add({"wb sim RK4 (Simulator)", "4 F = " + duration(4 * F), duration(o_wb), duration(t_chain_wb)});
+  budget.add({"odeint runge_kutta4", "4 F = " + duration(4 * F), duration(o_od), duration(t_chain_od)});
+  budget.add({"GSL rk4", num(e, 3) + " F = " + duration(e * F), duration(o_gsl), duration(t_chain_gsl)});
+  report.text("Where the chain's time goes (minimum over the same rounds): one force evaluation "
+              "alone (sim::add_spring_forces, " + std::to_string(chain_springs) + " springs) takes F = " + duration(F) +
+              "; the overhead is each total minus its force evaluations.");
+  report.table(budget);
+  // The goal needs 4 F + O_wb <= 0.1 (e F + O_gsl), i.e. F <= (0.1 O_gsl - O_wb) / (4 - 0.1 e):
+  // the F a shared kernel would have to reach (it speeds GSL up too), with no workbook overhead
+  // at all and with today's.
+  const double floor_ratio = 4 * F / t_chain_gsl;
+  const double F_no_overhead = 0.1 * o_gsl / (4 - 0.1 * e);
+  const double F_today = (0.1 * o_gsl - o_wb) / (4 - 0.1 * e);
+  std::string why =
+      "Why the chain misses <= 0.1x GSL: with the same force code the workbook's RK4 costs at least "
+      "its 4 force evaluations, 4 F = " + duration(4 * F) + ", already " + ratio(floor_ratio) +
+      " of GSL's " + duration(t_chain_gsl) + " per step, so even an integrator with no overhead at all "
+      "could not go below " + ratio(floor_ratio) + ". GSL's step is " + num(e, 3) + " F + " +
+      duration(o_gsl) + " of its own overhead (the step-doubling error estimate, the driver, the "
+      "function-pointer calls); 0.1x of it leaves " + duration(0.1 * t_chain_gsl) +
+      " for the workbook's whole step. A faster shared kernel speeds GSL up too: the goal needs "
+      "4 F + O_wb <= 0.1 (" + num(e, 3) + " F + O_gsl), that is F <= " + duration(F_no_overhead) +
+      " with no workbook overhead (O_wb = 0), ";
+  if (F_today > 0)
+    why += "F <= " + duration(F_today) + " with today's " + duration(o_wb) + "; the kernel measured here takes " +
+           duration(F) + ", " + ratio(F / F_today) + " too slow.";
+  else
+    why += "and no F at all with today's " + duration(o_wb) + ": 0.1x GSL's own overhead (" +
+           duration(0.1 * o_gsl) + ") is below it. The kernel measured here takes " + duration(F) + ".";
+  report.text(why);
   return 0;
 }

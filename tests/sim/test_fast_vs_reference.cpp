@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace {
 
@@ -225,6 +226,68 @@ TEST(FastPath, ExplicitIntegratorsMatchChapters3And4) {
       EXPECT_LT(max_diff(t.q(), s.q()), 1e-12) << sim::name(I) << " with every skip off";
     }
   }
+}
+
+// The shared force kernel (two passes per block of 32 springs, two springs at once in the first)
+// against the one-loop form of eq. 6.4 written here: the same numbers bit for bit, for spring
+// counts that leave a tail, fill blocks exactly or span several, and springs that share ends.
+TEST(SpringForces, TwoPassKernelEqualsTheOneLoopFormBitForBit) {
+  const wb::Mesh cloth = small_cloth();
+  VectorXd q = wb::flatten(cloth.X);
+  std::srand(7);
+  for (Eigen::Index i = 0; i < q.size(); ++i) q[i] += 0.05 * (std::rand() / double(RAND_MAX) - 0.5);
+  const sim::SpringSet all(cloth);
+  for (int n : {1, 2, 3, 31, 32, 33, 64, 65, all.size()}) {
+    ASSERT_LE(n, all.size());
+    sim::SpringSet s;
+    s.a.assign(all.a.begin(), all.a.begin() + n), s.b.assign(all.b.begin(), all.b.begin() + n);
+    s.l0.assign(all.l0.begin(), all.l0.begin() + n), s.k.assign(all.k.begin(), all.k.begin() + n);
+    VectorXd f = VectorXd::Constant(q.size(), 0.25), ref = f;  // the kernel adds to f
+    sim::add_spring_forces(s, q.data(), f.data());
+    for (int j = 0; j < n; ++j) {
+      const int a = 3 * s.a[static_cast<std::size_t>(j)], b = 3 * s.b[static_cast<std::size_t>(j)];
+      const double dx = q[b] - q[a], dy = q[b + 1] - q[a + 1], dz = q[b + 2] - q[a + 2];
+      const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double c = s.k[static_cast<std::size_t>(j)] * (l - s.l0[static_cast<std::size_t>(j)]) / l;
+      ref[a] += c * dx, ref[a + 1] += c * dy, ref[a + 2] += c * dz;
+      ref[b] -= c * dx, ref[b + 1] -= c * dy, ref[b + 2] -= c * dz;
+    }
+#if defined(__FMA__)  // the compiler may contract a * b + c differently in the two forms
+    const double tolerance = 1e-14 * ref.cwiseAbs().maxCoeff();
+#else
+    const double tolerance = 0;
+#endif
+    for (Eigen::Index i = 0; i < q.size(); ++i)
+      ASSERT_LE(std::abs(f[i] - ref[i]), tolerance)
+          << "coordinate " << i << " with " << n << " springs: got " << f[i] << ", the one-loop form gives "
+          << ref[i] << " (same operations in the same order: they must agree exactly)";
+  }
+}
+
+// RK4 without velocity stages (the fused passes of Simulator::rk4_nystrom_step) against the
+// general RK4 with its velocity stages (Skips::zero_damping off): with gravity and without, on
+// springs with rest lengths and on zero-rest-length ones (the linear kernel), pins included.
+TEST(FastPath, FusedRk4PassesMatchTheRk4WithVelocityStages) {
+  const Eigen::VectorXi pins = wb::top_corners(7, 6);
+  for (bool linear : {false, true})
+    for (bool gravity : {true, false}) {
+      wb::Mesh cloth = small_cloth();
+      if (linear) cloth.l0.setZero();
+      const Eigen::Vector3d gv = gravity ? g : Eigen::Vector3d::Zero();
+      sim::SceneDesc d(cloth, pins, gv, 2e-3, sim::Integrator::rk4);
+      sim::Simulator fused(d);
+      d.skips.zero_damping = false;
+      sim::Simulator staged(d);
+      VectorXd v0 = VectorXd::Zero(fused.q().size());
+      for (Eigen::Index i = 0; i < v0.size(); ++i) v0[i] = 0.1 * std::sin(1.0 + static_cast<double>(i));
+      fused.set_state(fused.q(), v0), staged.set_state(staged.q(), v0);
+      fused.run(200), staged.run(200);
+      const double scale = std::max(1.0, fused.v().cwiseAbs().maxCoeff());
+      EXPECT_LT(max_diff(fused.q(), staged.q()), 1e-12) << "linear " << linear << ", gravity " << gravity;
+      EXPECT_LT(max_diff(fused.v(), staged.v()), 1e-12 * scale) << "linear " << linear << ", gravity " << gravity;
+      for (Eigen::Index p = 0; p < pins.size(); ++p)
+        EXPECT_EQ(fused.v().segment<3>(3 * pins[p]).norm(), 0.0) << "a pinned vertex moved";
+    }
 }
 
 // A linear scene (every rest length 0): M - dt^2 K factorised once against refactorised every
