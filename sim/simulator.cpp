@@ -466,19 +466,48 @@ double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const
   return 0.5 * T;
 }
 
+// The whole step: 4 force evaluations, each followed by its pass.
+#define WB_RK4_NYSTROM_BODY                                              \
+  forces(q, f);                                                          \
+  nystrom_pass1<gravity>(n, h, w, g, f, q, v, a1, qt);                   \
+  forces(qt, f);                                                         \
+  nystrom_pass2<gravity>(n, h, w, g, f, a1, a2, qt);                     \
+  forces(qt, f);                                                         \
+  nystrom_pass3<gravity>(n, h, w, g, f, q, v, a2, a3, qt);               \
+  forces(qt, f);                                                         \
+  return nystrom_pass4<gravity>(n, h, w, g, f, m, a1, a2, a3, q, v);
+
 template <bool gravity, typename Forces>
 double rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, const double* m,
                    double* f, double* q, double* v, double* qt, double* a1, double* a2, double* a3,
                    Forces&& forces) {
-  forces(q, f);
-  nystrom_pass1<gravity>(n, h, w, g, f, q, v, a1, qt);
-  forces(qt, f);
-  nystrom_pass2<gravity>(n, h, w, g, f, a1, a2, qt);
-  forces(qt, f);
-  nystrom_pass3<gravity>(n, h, w, g, f, q, v, a2, a3, qt);
-  forces(qt, f);
-  return nystrom_pass4<gravity>(n, h, w, g, f, m, a1, a2, a3, q, v);
+  WB_RK4_NYSTROM_BODY
 }
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX__)
+// The same step compiled for AVX too (4 doubles per instruction instead of SSE2's 2), chosen at
+// run time when the CPU has it, so the build stays for any x86-64 (no -march flag). The
+// operations are the same IEEE ones in the same order (no FMA: a * b + c stays two roundings),
+// so both versions give the same numbers. The force kernel inlined into it is the same SSE2
+// code as everyone's (add_spring_forces, measured equally fast compiled either way): only the
+// passes, the integrator's own arithmetic, gain from the wider vectors.
+#define WB_SIM_AVX_DISPATCH 1
+template <bool gravity, typename Forces>
+__attribute__((target("avx"))) double rk4_nystrom_avx(Eigen::Index n, double h, const double* w,
+                                                      const double* g, const double* m, double* f,
+                                                      double* q, double* v, double* qt, double* a1,
+                                                      double* a2, double* a3, Forces&& forces) {
+  WB_RK4_NYSTROM_BODY
+}
+bool cpu_has_avx() {
+  static const bool avx = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx") != 0;
+  }();
+  return avx;
+}
+#endif
+#undef WB_RK4_NYSTROM_BODY
 
 }  // namespace
 
@@ -494,10 +523,15 @@ double Simulator::rk4_nystrom_step() {
   const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
   const auto nonlinear = [&springs](const double* x, double* f) { add_spring_forces(springs, x, f); };
   const auto run = [&](auto gravity, const auto& forces) {
-    return rk4_nystrom<decltype(gravity)::value>(q_.size(), scene_.dt, w3_.data(), g3_.data(),
-                                                 m3_.data(), f_.data(), q_.data(), v_.data(),
-                                                 qt_.data(), a1_.data(), a2_.data(), a3_.data(),
-                                                 forces);
+    constexpr bool G = decltype(gravity)::value;
+#ifdef WB_SIM_AVX_DISPATCH
+    if (cpu_has_avx())
+      return rk4_nystrom_avx<G>(q_.size(), scene_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+                                q_.data(), v_.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(),
+                                forces);
+#endif
+    return rk4_nystrom<G>(q_.size(), scene_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+                          q_.data(), v_.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(), forces);
   };
   if (gravity_term_) return linear_ ? run(std::true_type{}, linear) : run(std::true_type{}, nonlinear);
   return linear_ ? run(std::false_type{}, linear) : run(std::false_type{}, nonlinear);
