@@ -1,9 +1,10 @@
 """A grading slot: a private copy of the instructor tree and its CMake build.
 
     slot/            0700 (0711 as root, so the sandbox uid can reach src/chapters)
-      src/           the instructor tree without .git, tools, bench, demo, build folders,
-                     mutants and the grader's own tests; as root only src/chapters and
-                     src/data are readable by others
+      src/           the instructor tree without .git, tools, bench, demo, sim (the fast
+                     simulator and its tests, only added by bench/), build folders, mutants
+                     and the grader's own tests; as root only src/chapters and src/data are
+                     readable by others
       build/         0700: configured for the graded chapters, -DWB_MUTANTS=OFF
       cc/            private temporary folders of the sandboxed compiles
       lock           flock'ed while a submission is being built here
@@ -29,8 +30,11 @@ from pathlib import Path
 from ..common import ROOT, WorkbookError
 from . import sandbox
 
-SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "__pycache__"}
-SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "plots/out", "bench/out"}
+# sim/ and tests/sim/ belong to the benchmarks: only bench/CMakeLists.txt adds them, and the
+# top-level CMakeLists.txt adds bench/ only if it exists, so the graded build never needs them.
+SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "__pycache__"}
+SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "tests/sim", "plots/out",
+              "bench/out"}
 OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests may read
 
 
