@@ -11,8 +11,8 @@ from .grading.grade import DEFAULT_TIMEOUT, tests_from_source
 # What the autograder needs of the instructor tree: the build, the reference, every graded
 # test (hidden ones too), the tools. Not: git, build folders, mutants, the grader's own tests,
 # the demo, the benchmarks, drawn figures.
-ZIP_SKIP_TOP = {".git", ".github", ".ci", "demo", "bench"}
-ZIP_SKIP = {"tests/mutants", "tests/tools", "tests/given", "plots/out", "bench/out"}
+ZIP_SKIP_TOP = {".git", ".github", ".ci", "demo", "bench", "sim"}  # sim/: the benchmarks' simulator
+ZIP_SKIP = {"tests/mutants", "tests/tools", "tests/given", "tests/sim", "plots/out", "bench/out"}
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, while it builds the autograder image; this zip is
