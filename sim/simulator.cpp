@@ -403,6 +403,12 @@ namespace {
 // a = w f (+ g), f = 0, then that stage's own update. Restrict parameters (the arrays are
 // separate) let GCC vectorise them; gravity is a template parameter so that Skips::zero_gravity
 // leaves out its term without a test per coordinate.
+#if defined(__GNUC__)
+#define WB_PASS_INLINE [[gnu::always_inline]] inline  // so that the AVX variant below compiles them for AVX
+#else
+#define WB_PASS_INLINE inline
+#endif
+
 template <bool gravity>
 inline double acceleration(const double* w, const double* g, const double* f, Eigen::Index i) {
   if constexpr (gravity) return w[i] * f[i] + g[i];
@@ -411,7 +417,7 @@ inline double acceleration(const double* w, const double* g, const double* f, Ei
 
 // a1 = M^-1 f(q) (+ g); qt = q + h/2 v
 template <bool gravity>
-void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+WB_PASS_INLINE void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
                    double* __restrict f, const double* __restrict q, const double* __restrict v,
                    double* __restrict a1, double* __restrict qt) {
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -423,7 +429,7 @@ void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w, const d
 
 // a2 = M^-1 f(qt) (+ g); qt = q + h/2 v + h^2/4 a1
 template <bool gravity>
-void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+WB_PASS_INLINE void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
                    double* __restrict f, const double* __restrict a1, double* __restrict a2,
                    double* __restrict qt) {
   const double hh4 = h * h / 4;
@@ -436,7 +442,7 @@ void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w, const d
 
 // a3 = M^-1 f(qt) (+ g); qt = q + h v + h^2/2 a2
 template <bool gravity>
-void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+WB_PASS_INLINE void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
                    double* __restrict f, const double* __restrict q, const double* __restrict v,
                    const double* __restrict a2, double* __restrict a3, double* __restrict qt) {
   const double hh2 = h * h / 2;
@@ -450,7 +456,7 @@ void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w, const d
 // a4 = M^-1 f(qt) (+ g); q += h v + h^2/6 (a1 + a2 + a3); v += h/6 (a1 + 2 a2 + 2 a3 + a4);
 // returns T = 1/2 v^T M v
 template <bool gravity>
-double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
+WB_PASS_INLINE double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
                      double* __restrict f, const double* __restrict m, const double* __restrict a1,
                      const double* __restrict a2, const double* __restrict a3, double* __restrict q,
                      double* __restrict v) {
@@ -461,9 +467,15 @@ double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const
     f[i] = 0;
     q[i] += h * v[i] + hh6 * (a1[i] + a2[i] + a3[i]);
     v[i] += (h / 6) * (a1[i] + 2 * a2[i] + 2 * a3[i] + a4);
-    T += m[i] * v[i] * v[i];
   }
-  return 0.5 * T;
+  // T in 4 partial sums: a single running sum is a chain of n dependent additions (without
+  // -ffast-math the compiler keeps the order as written)
+  double t[4] = {0, 0, 0, 0};
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int c = 0; c < 4; ++c) t[c] += m[i + c] * v[i + c] * v[i + c];
+  for (; i < n; ++i) T += m[i] * v[i] * v[i];
+  return 0.5 * (T + ((t[0] + t[1]) + (t[2] + t[3])));
 }
 
 // The whole step: 4 force evaluations, each followed by its pass.
