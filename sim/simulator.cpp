@@ -404,7 +404,8 @@ namespace {
 // separate) let GCC vectorise them; gravity is a template parameter so that Skips::zero_gravity
 // leaves out its term without a test per coordinate.
 #if defined(__GNUC__)
-#define WB_PASS_INLINE [[gnu::always_inline]] inline  // so that the AVX variant below compiles them for AVX
+// always inlined, so that the AVX variant below compiles them for AVX
+#define WB_PASS_INLINE [[gnu::always_inline]] inline
 #else
 #define WB_PASS_INLINE inline
 #endif
@@ -417,9 +418,10 @@ inline double acceleration(const double* w, const double* g, const double* f, Ei
 
 // a1 = M^-1 f(q) (+ g); qt = q + h/2 v
 template <bool gravity>
-WB_PASS_INLINE void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
-                   double* __restrict f, const double* __restrict q, const double* __restrict v,
-                   double* __restrict a1, double* __restrict qt) {
+WB_PASS_INLINE void nystrom_pass1(Eigen::Index n, double h, const double* __restrict w,
+                                  const double* __restrict g, double* __restrict f,
+                                  const double* __restrict q, const double* __restrict v,
+                                  double* __restrict a1, double* __restrict qt) {
   for (Eigen::Index i = 0; i < n; ++i) {
     a1[i] = acceleration<gravity>(w, g, f, i);
     f[i] = 0;
@@ -429,9 +431,10 @@ WB_PASS_INLINE void nystrom_pass1(Eigen::Index n, double h, const double* __rest
 
 // a2 = M^-1 f(qt) (+ g); qt = q + h/2 v + h^2/4 a1
 template <bool gravity>
-WB_PASS_INLINE void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
-                   double* __restrict f, const double* __restrict a1, double* __restrict a2,
-                   double* __restrict qt) {
+WB_PASS_INLINE void nystrom_pass2(Eigen::Index n, double h, const double* __restrict w,
+                                  const double* __restrict g, double* __restrict f,
+                                  const double* __restrict a1, double* __restrict a2,
+                                  double* __restrict qt) {
   const double hh4 = h * h / 4;
   for (Eigen::Index i = 0; i < n; ++i) {
     a2[i] = acceleration<gravity>(w, g, f, i);
@@ -442,9 +445,11 @@ WB_PASS_INLINE void nystrom_pass2(Eigen::Index n, double h, const double* __rest
 
 // a3 = M^-1 f(qt) (+ g); qt = q + h v + h^2/2 a2
 template <bool gravity>
-WB_PASS_INLINE void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
-                   double* __restrict f, const double* __restrict q, const double* __restrict v,
-                   const double* __restrict a2, double* __restrict a3, double* __restrict qt) {
+WB_PASS_INLINE void nystrom_pass3(Eigen::Index n, double h, const double* __restrict w,
+                                  const double* __restrict g, double* __restrict f,
+                                  const double* __restrict q, const double* __restrict v,
+                                  const double* __restrict a2, double* __restrict a3,
+                                  double* __restrict qt) {
   const double hh2 = h * h / 2;
   for (Eigen::Index i = 0; i < n; ++i) {
     a3[i] = acceleration<gravity>(w, g, f, i);
@@ -456,10 +461,11 @@ WB_PASS_INLINE void nystrom_pass3(Eigen::Index n, double h, const double* __rest
 // a4 = M^-1 f(qt) (+ g); q += h v + h^2/6 (a1 + a2 + a3); v += h/6 (a1 + 2 a2 + 2 a3 + a4);
 // returns T = 1/2 v^T M v
 template <bool gravity>
-WB_PASS_INLINE double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w, const double* __restrict g,
-                     double* __restrict f, const double* __restrict m, const double* __restrict a1,
-                     const double* __restrict a2, const double* __restrict a3, double* __restrict q,
-                     double* __restrict v) {
+WB_PASS_INLINE double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w,
+                                    const double* __restrict g, double* __restrict f,
+                                    const double* __restrict m, const double* __restrict a1,
+                                    const double* __restrict a2, const double* __restrict a3,
+                                    double* __restrict q, double* __restrict v) {
   const double hh6 = h * h / 6;
   double T = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -500,9 +506,9 @@ double rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, c
 // The same step compiled for AVX too (4 doubles per instruction instead of SSE2's 2), chosen at
 // run time when the CPU has it, so the build stays for any x86-64 (no -march flag). The
 // operations are the same IEEE ones in the same order (no FMA: a * b + c stays two roundings),
-// so both versions give the same numbers. The force kernel inlined into it is the same SSE2
-// code as everyone's (add_spring_forces, measured equally fast compiled either way): only the
-// passes, the integrator's own arithmetic, gain from the wider vectors.
+// so both versions give the same numbers. The force kernel it calls is the same SSE2 code as
+// everyone's (add_spring_forces, measured equally fast compiled either way): only the passes,
+// the integrator's own arithmetic, gain from the wider vectors.
 #define WB_SIM_AVX_DISPATCH 1
 template <bool gravity, typename Forces>
 __attribute__((target("avx"))) double rk4_nystrom_avx(Eigen::Index n, double h, const double* w,
@@ -528,8 +534,8 @@ bool cpu_has_avx() {
 // pass after a force evaluation turns f into a_i = M^-1 f + g, zeroes f for the next
 // evaluation and writes the next stage position; the last one updates q and v from a_1..a_4
 // and sums the kinetic energy for the divergence check. No temporaries, no separate zeroing,
-// inverse-mass or gravity passes, 12 arrays written per step (the passes are bound by their
-// stores). Returns T = 1/2 v^T M v after the step. f_ is zero on entry and on exit.
+// inverse-mass or gravity passes: 12 arrays written per step. Returns T = 1/2 v^T M v after
+// the step. f_ is zero on entry and on exit.
 double Simulator::rk4_nystrom_step() {
   const SpringSet& springs = scene_.springs;
   const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
