@@ -14,6 +14,7 @@
 #include "chapter_paths.h"
 #include "gsl_runner.h"
 #include "harness.h"
+#include "odeint_runners.h"
 #include "problems.h"
 #include "scenes.h"
 
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
   Table table({"problem", "implementation", "per step (min)", "median", "vs odeint", "vs GSL"});
   Table goals({"problem", "wb best / odeint", "goal", "wb best / GSL", "goal"});
   const int reps = opt.quick ? 1 : 5;  // runs per timed sample
+  const long check_steps = 200;        // the chain's same-result check (see below)
+  double chain_agreement = 0;          // its largest difference to odeint (but GSL's)
+  double chain_gsl_difference = 0;     // GSL's rk4 returns its two half steps: RK4 at h/2
   double gsl_evaluations = 0, gsl_evaluations_chain = 0;  // GSL rk4's force evaluations per step
   // The chain's time budget: one force evaluation alone, and the per-step times it explains.
   double t_force = 0, t_chain_wb = 0, t_chain_od = 0, t_chain_gsl = 0;
@@ -188,12 +192,24 @@ int main(int argc, char** argv) {
                      }, static_cast<double>(force_calls * reps), {}});
     std::cout << "chain: " << N << " steps per run ..." << std::endl;
     run_rounds(cases, opt.rounds);
+    // The same result, checked over a short horizon: the falling chain whips chaotically, so
+    // over the N timed steps the rounding differences between implementations grow to O(1).
+    {
+      const long C = check_steps;
+      const wb::State s = wb::integrate({"RK4", wb::rk4_step}, d, wb::State(y0.head(n), y0.tail(n)), h, C);
+      ch << s.q, s.v;
+      S.set_state(y0.head(n), y0.tail(n)), S.run(C), fast << S.q(), S.v();
+      G.set_state(y0.head(n), y0.tail(n)), G.run(C), general << G.q(), G.v();
+      od = odeint::rk4(p, y0, h * static_cast<double>(C), C);
+      GslRunner(ode_functions(p), GslMethod::rk4, h * static_cast<double>(C), static_cast<double>(C)).run(y0, gs);
+    }
     const Eigen::VectorXd* finals[] = {&ch, &fast, &general, &od, &gs};
     const double t_od = cases[3].min(), t_gsl = cases[4].min();
     chain_springs = scene.springs.size();
     t_force = cases[5].min(), t_chain_wb = cases[1].min(), t_chain_od = t_od, t_chain_gsl = t_gsl;
     for (std::size_t i = 0; i < 5; ++i) {
       const double diff = (*finals[i] - od).cwiseAbs().maxCoeff();
+      (i == 4 ? chain_gsl_difference : chain_agreement) = std::max(i == 4 ? 0.0 : chain_agreement, diff);
       csv << "chain" << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
       csv.end_row();
       table.add({"chain", cases[i].name, duration(cases[i].min()), duration(cases[i].median()),
@@ -208,8 +224,13 @@ int main(int argc, char** argv) {
   }
   report.text("Time per step: minimum over " + std::to_string(opt.rounds) +
               " interleaved rounds (median beside it). Spring: h = 0.01, q0 = 2, v0 = 0; chain: "
-              "20 particles, h = 1e-3 from rest. Every implementation reaches the same final "
-              "state (max difference to odeint in rk4_step.csv). Load average: " +
+              "20 particles, h = 1e-3 from rest. The same result: on the spring the final "
+              "states after every timed step agree; on the chain, which whips chaotically (over "
+              "the timed steps rounding differences grow to order 1), every implementation "
+              "agrees with odeint after " + std::to_string(check_steps) + " steps to " +
+              num(chain_agreement, 2) + " (rk4_step.csv, max_difference_to_odeint), GSL's to " +
+              num(chain_gsl_difference, 2) + " since its rk4 returns the two half steps of its "
+              "step doubling (RK4 at h/2). Load average: " +
               num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) +
               " cores.");
   report.table(table);
