@@ -56,8 +56,9 @@ int main(int argc, char** argv) {
   Table goals({"problem", "wb best / odeint", "goal", "wb best / GSL", "goal"});
   const int reps = opt.quick ? 1 : 5;  // runs per timed sample
   const long check_steps = 200;        // the chain's same-result check (see below)
-  double chain_agreement = 0;          // its largest difference to odeint (but GSL's)
-  double chain_gsl_difference = 0;     // GSL's rk4 returns its two half steps: RK4 at h/2
+  double spring_agreement = 0;         // the spring's largest difference to odeint (but GSL's)
+  double chain_agreement = 0;          // the chain's check's largest difference to odeint (but GSL's)
+  double chain_gsl_difference = 0, spring_gsl_difference = 0;  // GSL's rk4: RK4 at h/2 (see below)
   double gsl_evaluations = 0, gsl_evaluations_chain = 0;  // GSL rk4's force evaluations per step
   // The chain's time budget: one force evaluation alone, and the per-step times it explains.
   double t_force = 0, t_chain_wb = 0, t_chain_od = 0, t_chain_gsl = 0;
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
     const double t_od = cases[2].min(), t_gsl = cases[3].min();
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const double diff = (*finals[i] - od).cwiseAbs().maxCoeff();
+      (i == 3 ? spring_gsl_difference : spring_agreement) = std::max(i == 3 ? 0.0 : spring_agreement, diff);
       csv << "spring" << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
       csv.end_row();
       table.add({"spring", cases[i].name, duration(cases[i].min()), duration(cases[i].median()),
@@ -225,11 +227,12 @@ int main(int argc, char** argv) {
   report.text("Time per step: minimum over " + std::to_string(opt.rounds) +
               " interleaved rounds (median beside it). Spring: h = 0.01, q0 = 2, v0 = 0; chain: "
               "20 particles, h = 1e-3 from rest. The same result: on the spring the final "
-              "states after every timed step agree; on the chain, which whips chaotically (over "
+              "states after the timed steps agree with odeint's to " + num(spring_agreement, 2) +
+              "; on the chain, which whips chaotically (over "
               "the timed steps rounding differences grow to order 1), every implementation "
               "agrees with odeint after " + std::to_string(check_steps) + " steps to " +
               num(chain_agreement, 2) + " (rk4_step.csv, max_difference_to_odeint), GSL's to " +
-              num(chain_gsl_difference, 2) + " since its rk4 returns the two half steps of its "
+              num(chain_gsl_difference, 2) + " (on the spring too, " + num(spring_gsl_difference, 2) + ") since its rk4 returns the two half steps of its "
               "step doubling (RK4 at h/2). Load average: " +
               num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) +
               " cores.");
