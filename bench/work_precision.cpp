@@ -150,6 +150,20 @@ Runner adaptive_runner(const sim::SceneDesc& scene, const sim::EmbeddedPair& pai
   };
 }
 
+// One workbook Method per chapter step, each run through the given driver.
+template <std::size_t K>
+void add_chapter_methods(std::vector<Method>& out, const Dynamics& d,
+                         const std::pair<const char*, Step> (&steps)[K], const Eigen::VectorXd& y0,
+                         double T) {
+  for (const auto& [name, step] : steps) {
+    const std::string n = name;
+    const Step s = step;
+    out.push_back({n, "workbook", true, [=](double N) {
+                     return chapter_runner(d, s, n, y0, T, std::lround(N));
+                   }});
+  }
+}
+
 std::vector<Method> spring_methods(const SpringProblem& p, const ProblemSetup& setup) {
   std::vector<Method> out;
   const Spring1D spring(p.m, p.k);
@@ -160,13 +174,7 @@ std::vector<Method> spring_methods(const SpringProblem& p, const ProblemSetup& s
                                                   {"ch3 symplectic Euler", symplectic_euler_step},
                                                   {"ch4 Heun", heun_step},
                                                   {"ch4 RK4", rk4_step}};
-  for (const auto& [name, step] : chapter) {
-    const std::string n = name;
-    const Step s = step;
-    out.push_back({n, "workbook", true, [=](double N) {
-                     return chapter_runner(d, s, n, y0, T, std::lround(N));
-                   }});
-  }
+  add_chapter_methods(out, d, chapter, y0, T);
   out.push_back({"ch3 backward Euler (1D form)", "workbook", true, [=](double Nd) {
                    const long N = std::lround(Nd);
                    return Runner([=](Eigen::VectorXd& y) {
@@ -221,13 +229,7 @@ std::vector<Method> mesh_methods(const Mesh& mesh, const Eigen::VectorXi& pins, 
                                                   {"ch3 backward Euler (dense)", backward_euler_step},
                                                   {"ch4 Heun", heun_step},
                                                   {"ch4 RK4", rk4_step}};
-  for (const auto& [name, step] : chapter) {
-    const std::string n = name;
-    const Step s = step;
-    out.push_back({n, "workbook", true, [=](double N) {
-                     return chapter_runner(d, s, n, y0, T, std::lround(N));
-                   }});
-  }
+  add_chapter_methods(out, d, chapter, y0, T);
   out.push_back({"ch7 linearly-implicit", "workbook", true, [=](double N) {
                    return chapter7_runner(mesh, pins, gravity, y0, T, std::lround(N));
                  }});
