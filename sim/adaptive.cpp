@@ -246,8 +246,7 @@ void AdaptiveNystrom::advance(double T, long max_steps) {
       if (!last || factor < 1) h_ = h * factor;  // keep the controller's h past a short last step
       rejected = false;
     } else {
-      if (!std::isfinite(err) && !q_.allFinite())
-        throw std::runtime_error("adaptive " + pair_.name + ": the state is no longer finite");
+      // a non-finite stage gives err = inf: the largest cut, until h underflows (above)
       h_ = h * std::clamp(0.9 * std::pow(err, -exponent), 0.2, 1.0);
       ++stats_.rejected;
       rejected = true;

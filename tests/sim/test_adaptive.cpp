@@ -205,6 +205,16 @@ TEST(AdaptiveNystrom, RejectsBadInputWithClearErrors) {
   Eigen::VectorXd q = a.q();
   q[4] = std::nan("");
   EXPECT_THROW(a.set_state(q, a.v()), std::invalid_argument);
+  Eigen::VectorXd together = a.q();
+  together.segment<3>(6) = together.segment<3>(3);  // particles 1 and 2 at one point: 0/0 forces
+  sim::AdaptiveNystrom b(chain_scene(), sim::prince_dormand_87(), 1e-6);
+  b.set_state(together, a.v());
+  try {
+    b.advance(0.1);
+    ADD_FAILURE() << "expected an error for non-finite forces";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("diverging"), std::string::npos) << e.what();
+  }
   try {
     a.advance(1.0, 5);  // far fewer steps than 1 s needs at 1e-6
     ADD_FAILURE() << "expected a step-limit error";

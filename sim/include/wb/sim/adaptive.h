@@ -58,9 +58,10 @@ class AdaptiveNystrom {
 
   /// Sets the state (3n each, finite); pinned velocities are set to 0. Resets the step size.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
-  /// Integrates over [t, t + T] (T > 0), landing on t + T exactly. Throws std::runtime_error
-  /// naming t and h when the step size underflows (a diverging or stiff scene) or the state
-  /// becomes non-finite, and after max_steps steps.
+  /// Integrates over [t, t + T] (T > 0), landing on t + T exactly. A step whose stages are not
+  /// finite is rejected like one with a large error, so the state stays finite. Throws
+  /// std::runtime_error naming t and h when the step size underflows (a diverging or stiff
+  /// scene) and after max_steps steps.
   void advance(double T, long max_steps = 10'000'000);
   /// One step of fixed size h > 0 without error control (for order tests).
   void step_fixed(double h);
