@@ -34,6 +34,12 @@ class ChapterResult:
         return sum(o.test.points for o in self.outcomes if o.passed)
 
     @property
+    def bonus_points(self):
+        """The points earned on optional exercises (extra credit, above max_points)."""
+        optional = {e.name for e in self.chapter.exercises if e.optional}
+        return sum(o.test.points for o in self.outcomes if o.passed and o.test.exercise in optional)
+
+    @property
     def max_points(self):
         """The required exercises' points: an optional exercise's are a bonus on top (as graded)."""
         optional = {e.name for e in self.chapter.exercises if e.optional}
@@ -85,7 +91,7 @@ def print_chapter(r):
         else:
             mark = "FAIL"
         eq = f" (eq. {e.equation})" if e.equation else ""
-        label = e.name + (" (optional)" if e.optional else "")
+        label = e.name + (" (optional, bonus)" if e.optional else "")
         say(f"  [{mark}] {label:<28} {passed}/{len(results)} tests  {pts}/{max_pts} points   "
             f"chapters/{ch.name}/{e.file}{eq}")
         if mark == "todo":
@@ -106,7 +112,7 @@ def print_chapter(r):
 def write_report(path, results):
     write_json(path, {"chapters": [
         {"chapter": r.chapter.name, "compile_error": r.compile_error or "",
-         "points": r.points, "max_points": r.max_points,
+         "points": r.points, "max_points": r.max_points, "bonus_points": r.bonus_points,
          "tests": [{"name": o.test.name, "exercise": o.test.exercise, "status": o.status,
                     "points": o.test.points} for o in r.outcomes]} for r in results]})
 
@@ -120,7 +126,8 @@ def run_check(args):
     total = sum(r.points for r in results)
     max_total = sum(r.max_points for r in results)
     pending = [(r, r.next_exercise()) for r in results if r.next_exercise()]
-    say(f"\n{total}/{max_total} points.")
+    bonus = sum(r.bonus_points for r in results)
+    say(f"\n{total - bonus}/{max_total} points" + (f", and {bonus} bonus points." if bonus else "."))
     if not pending:
         say("Everything passes. Well done!")
         return 0
@@ -145,14 +152,16 @@ def run_status(args):
             say(f"{r.chapter.name:<22} {'(does not compile)':<22} {'-':>7} {'-':>8}  fix the build: "
                 f"./workbook check {r.chapter.number}")
             continue
-        frac = min(1.0, r.points / r.max_points) if r.max_points else 0.0
+        frac = (r.points - r.bonus_points) / r.max_points if r.max_points else 0.0
         nxt = r.next_exercise()
-        say(f"{r.chapter.name:<22} [{bar(frac)}] {r.passing:>3}/{n:<3} {r.points:>3}/{r.max_points:<4}"
-            f"  {nxt.name if nxt else 'complete'}")
-    total = sum(r.points for r in results)
+        extra = f" +{r.bonus_points} bonus" if r.bonus_points else ""
+        say(f"{r.chapter.name:<22} [{bar(frac)}] {r.passing:>3}/{n:<3} {r.points - r.bonus_points:>3}/{r.max_points:<4}"
+            f"  {nxt.name if nxt else 'complete'}{extra}")
+    total = sum(r.points - r.bonus_points for r in results)
     max_total = sum(r.max_points for r in results)
-    say(f"{'total':<22} [{bar(min(1.0, total / max_total) if max_total else 0.0)}] {'':>7} "
-        f"{total:>3}/{max_total:<4}")
+    bonus = sum(r.bonus_points for r in results)
+    say(f"{'total':<22} [{bar(total / max_total if max_total else 0.0)}] {'':>7} "
+        f"{total:>3}/{max_total:<4}" + (f"  +{bonus} bonus" if bonus else ""))
     pending = [(r, r.next_exercise()) for r in results if r.next_exercise()]
     if pending:
         r, e = pending[0]
