@@ -635,6 +635,20 @@ void Simulator::implicit_step() {
     // the trial: 3 steps each of LDL^T, CG with the scene's preconditioner, CG with the other
     solver = steps_ < 3 ? Solver::ldlt : Solver::cg;
     s.use_other = steps_ >= 6;
+    if (steps_ == 0 && s.cg_built && !s.constant) {
+      // Both preconditioners set up on the first step's matrix, as a scene that names its
+      // preconditioner does: the multigrid hierarchy (its aggregates follow the coupling
+      // strengths it first sees, and are kept) is then built at the same state either way.
+      Eigen::VectorXd f_unused = Eigen::VectorXd::Zero(f_.size());
+      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_unused.data());
+      try {
+        s.cg.set_preconditioner(s.cgs.B);
+        s.cg_other.set_preconditioner(s.cgs.B);
+      } catch (const std::runtime_error&) {  // multigrid: an indefinite matrix
+        s.cg_failed = true;                   // CG is no candidate: LDL^T from the start
+        solver = Solver::ldlt;
+      }
+    }
   }
   solver_ = solver;
 
@@ -727,7 +741,17 @@ void Simulator::implicit_step() {
     phase(times_.solve);
   } else {
     PreconditionedCG& cg = s.active_cg();
-    if (!s.constant) cg.set_preconditioner(s.cgs.B);
+    if (!s.constant) {
+      try {
+        cg.set_preconditioner(s.cgs.B);
+      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite
+        if (!(scene_.solver == Solver::automatic && s.ldl_built)) throw;
+        solver_ = Solver::ldlt;               // the automatic choice falls back for good
+        s.cg_failed = true;
+        implicit_step();
+        return;
+      }
+    }
     phase(times_.factorisation);
     int it;
     if (s.cgs.u.identity() && scene_.skips.reduction) {
