@@ -39,17 +39,9 @@ struct SpringProblem {
 class MeshProblem {
  public:
   explicit MeshProblem(const sim::SceneDesc& scene) : scene_(scene) {
-    const auto n = scene.m.size();
-    n3_ = 3 * n;
-    w3_.resize(n3_), g3_.resize(n3_), m3_.resize(n3_);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) {
-        w3_[3 * i + c] = 1 / scene.m[i];
-        g3_[3 * i + c] = scene.g[c];
-        m3_[3 * i + c] = scene.m[i];
-      }
-    for (Eigen::Index p = 0; p < scene.pinned.size(); ++p)
-      for (int c = 0; c < 3; ++c) w3_[3 * scene.pinned[p] + c] = 0, g3_[3 * scene.pinned[p] + c] = 0;
+    sim::CoordinateMasses per(scene);
+    n3_ = per.m.size();
+    m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   }
   std::size_t dim() const { return static_cast<std::size_t>(2 * n3_); }
   const sim::SceneDesc& scene() const { return scene_; }

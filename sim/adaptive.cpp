@@ -110,12 +110,10 @@ AdaptiveNystrom::AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, doub
   // FSAL: the last stage IS q+, so compute it with q+'s weights (bitwise the same point).
   if (pair_.fsal) A2t_.col(s - 1) = bA_;
 
+  CoordinateMasses per(scene);  // validates the scene
+  w3_ = std::move(per.w), g3_ = std::move(per.g);
+  linear_ = scene.springs.linear();
   const Eigen::Index n = scene.m.size();
-  w3_.resize(3 * n), g3_.resize(3 * n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) w3_[3 * i + c] = 1 / scene.m[i], g3_[3 * i + c] = scene.g[c];
-  for (Eigen::Index p = 0; p < scene.pinned.size(); ++p)
-    w3_.segment<3>(3 * scene.pinned[p]).setZero(), g3_.segment<3>(3 * scene.pinned[p]).setZero();
   a_.setZero(3 * n, s);
   qt_.setZero(3 * n), q_new_.setZero(3 * n), v_new_.setZero(3 * n), eq_.setZero(3 * n), ev_.setZero(3 * n);
   const Eigen::VectorXd q0 = flatten(scene.X);
@@ -138,7 +136,7 @@ void AdaptiveNystrom::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd&
 // a = M^-1 f_springs(q) + g, 0 at the pinned coordinates.
 void AdaptiveNystrom::accel(const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> a) {
   a.setZero();
-  if (scene_.springs.linear())
+  if (linear_)
     add_linear_spring_forces(scene_.springs, q.data(), a.data());
   else
     add_spring_forces(scene_.springs, q.data(), a.data());
@@ -240,7 +238,6 @@ void AdaptiveNystrom::advance(double T, long max_steps) {
     if (err <= 1) {
       accept();
       t_ = last ? t_end : t_ + h;
-      stats_.last_h = h;
       double factor = err == 0 ? 5 : std::clamp(0.9 * std::pow(err, -exponent), 0.2, 5.0);
       if (rejected) factor = std::min(factor, 1.0);
       if (!last || factor < 1) h_ = h * factor;  // keep the controller's h past a short last step

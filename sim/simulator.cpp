@@ -263,22 +263,23 @@ Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 
+CoordinateMasses::CoordinateMasses(const SceneDesc& scene) {
+  validate(scene);
+  const Eigen::Index n = scene.m.size();
+  m.resize(3 * n), w.resize(3 * n), g.resize(3 * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) m[3 * i + c] = scene.m[i], w[3 * i + c] = 1 / scene.m[i], g[3 * i + c] = scene.g[c];
+  for (Eigen::Index p = 0; p < scene.pinned.size(); ++p)
+    w.segment<3>(3 * scene.pinned[p]).setZero(), g.segment<3>(3 * scene.pinned[p]).setZero();
+}
+
 Simulator::Simulator(SceneDesc scene) : scene_(std::move(scene)) {
-  validate(scene_);
+  CoordinateMasses per(scene_);  // validates the scene first
+  m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   const int n = vertices();
   const Skips& skip = scene_.skips;
   q_ = flatten(scene_.X);
   v_ = Eigen::VectorXd::Zero(3 * n);
-  m3_.resize(3 * n), w3_.resize(3 * n), g3_.resize(3 * n);
-  std::vector<bool> pinned(static_cast<std::size_t>(n), false);
-  for (Eigen::Index i = 0; i < scene_.pinned.size(); ++i) pinned[static_cast<std::size_t>(scene_.pinned[i])] = true;
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) {
-      const bool pin = pinned[static_cast<std::size_t>(i)];
-      m3_[3 * i + c] = scene_.m[i];
-      w3_[3 * i + c] = pin ? 0.0 : 1 / scene_.m[i];  // a pinned vertex: infinite mass
-      g3_[3 * i + c] = pin ? 0.0 : scene_.g[c];
-    }
   mg3_ = m3_.cwiseProduct(g3_);
   gravity_term_ = !(skip.zero_gravity && scene_.g.isZero(0));
   damping_term_ = !(skip.zero_damping && scene_.damping == 0);

@@ -196,6 +196,9 @@ TEST(AdaptiveNystrom, RejectsBadInputWithClearErrors) {
   damped.damping = 0.1;
   EXPECT_THROW(sim::AdaptiveNystrom(damped, sim::dormand_prince_54(), 1e-6), std::invalid_argument);
   EXPECT_THROW(sim::AdaptiveNystrom(chain_scene(), sim::dormand_prince_54(), 0.0), std::invalid_argument);
+  sim::SceneDesc negative_mass = chain_scene();
+  negative_mass.m[3] = -0.01;  // the scene is validated as the Simulator's is
+  EXPECT_THROW(sim::AdaptiveNystrom(negative_mass, sim::dormand_prince_54(), 1e-6), std::invalid_argument);
   sim::EmbeddedPair implicit_pair = sim::dormand_prince_54();
   implicit_pair.A(0, 0) = 0.5;
   EXPECT_THROW(sim::AdaptiveNystrom(chain_scene(), implicit_pair, 1e-6), std::invalid_argument);

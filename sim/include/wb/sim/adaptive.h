@@ -42,7 +42,6 @@ EmbeddedPair prince_dormand_87();
 
 struct AdaptiveStats {
   long accepted = 0, rejected = 0, evaluations = 0;
-  double last_h = 0;
 };
 
 /// The scene's motion by an embedded pair under an error-per-step controller: a step is kept
@@ -52,8 +51,9 @@ struct AdaptiveStats {
 /// Pinned vertices have inverse mass 0 and never move, as in the Simulator.
 class AdaptiveNystrom {
  public:
-  /// Throws std::invalid_argument for a damped scene (the Nystrom form needs a force that
-  /// does not depend on v), a pair that is not explicit, or tolerance <= 0.
+  /// Throws std::invalid_argument for a scene the Simulator refuses, a damped scene (the
+  /// Nystrom form needs a force that does not depend on v), a pair that is not explicit, or
+  /// tolerance <= 0.
   AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, double tolerance);
 
   /// Sets the state (3n each, finite); pinned velocities are set to 0. Resets the step size.
@@ -81,6 +81,7 @@ class AdaptiveNystrom {
   Eigen::VectorXd c_, bA_, b_, eA_, e_; // c = A 1, b^T A, b, (b - bhat)^T A, b - bhat
   double e_sum_ = 0;                    // sum(b - bhat): the h v term of the position error
   Eigen::VectorXd w3_, g3_;             // per coordinate: inverse mass and g (0 at pins)
+  bool linear_ = false;                 // every rest length 0: the forces need no square root
   Eigen::VectorXd q_, v_, qt_, q_new_, v_new_, eq_, ev_;  // eq_, ev_: the error estimate
   Eigen::MatrixXd a_;                   // 3n x s: the stage accelerations
   bool a1_valid_ = false;               // a_.col(0) = a(q_)

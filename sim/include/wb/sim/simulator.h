@@ -171,6 +171,14 @@ class Simulator {
   Eigen::VectorXd q_old_, v_old_, du_, xt_;  // the energy safeguard's vectors
 };
 
+/// A scene's masses and gravity per coordinate (3n each, q's order), as every integrator of the
+/// scene uses them: m (mass), w (inverse mass, 0 at a pinned vertex: an infinite mass, so it
+/// never moves) and g (gravity, 0 at a pinned vertex). Validates the scene (std::invalid_argument).
+struct CoordinateMasses {
+  Eigen::VectorXd m, w, g;
+  explicit CoordinateMasses(const SceneDesc& scene);
+};
+
 /// Energies of a state of a scene: T = 1/2 v^T M v, springs, gravity -sum m_i g.x_i.
 Energy energy(const SceneDesc& scene, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
 
