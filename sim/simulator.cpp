@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace wb::sim {
 
@@ -86,6 +88,15 @@ void validate(const SceneDesc& s) {
     require_non_negative("spring rest length l0", sp.l0[static_cast<std::size_t>(j)]);
     require_positive("spring stiffness k", sp.k[static_cast<std::size_t>(j)]);
   }
+  // Two springs on one pair would share one entry of the LDL^T pattern (CG's blocks would not).
+  std::vector<std::pair<int, int>> pairs;
+  for (int j = 0; j < sp.size(); ++j)
+    pairs.emplace_back(std::minmax(sp.a[static_cast<std::size_t>(j)], sp.b[static_cast<std::size_t>(j)]));
+  std::sort(pairs.begin(), pairs.end());
+  const auto twice = std::adjacent_find(pairs.begin(), pairs.end());
+  if (twice != pairs.end())
+    throw std::invalid_argument("scene: the spring between vertices " + std::to_string(twice->first) +
+                                " and " + std::to_string(twice->second) + " is listed twice");
   validate_pins(n, s.pinned);
   require_finite("gravity g", Eigen::VectorXd(s.g));
   require_positive("time step dt", s.dt);
@@ -637,18 +648,12 @@ void Simulator::implicit_step() {
     solver = steps_ < 3 ? Solver::ldlt : Solver::cg;
     s.use_other = steps_ >= 6;
     if (steps_ == 0 && s.cg_built && !s.constant) {
-      // Both preconditioners set up on the first step's matrix, as a scene that names its
-      // preconditioner does: the multigrid hierarchy (its aggregates follow the coupling
-      // strengths it first sees, and are kept) is then built at the same state either way.
-      Eigen::VectorXd f_unused = Eigen::VectorXd::Zero(f_.size());
-      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_unused.data());
-      try {
-        s.cg.set_preconditioner(s.cgs.B);
-        s.cg_other.set_preconditioner(s.cgs.B);
-      } catch (const std::runtime_error&) {  // multigrid: an indefinite matrix
-        s.cg_failed = true;                   // CG is no candidate: LDL^T from the start
-        solver = Solver::ldlt;
-      }
+      // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
+      // and are kept) built from the first step's matrix, as for a scene that names it, rather
+      // than at the trial's seventh step. (f_ is zeroed below: the forces assembled here go.)
+      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+      s.cg.prepare(s.cgs.B);
+      s.cg_other.prepare(s.cgs.B);
     }
   }
   solver_ = solver;
@@ -685,7 +690,7 @@ void Simulator::implicit_step() {
       s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
     }
     if (gravity_term_)
-      for (int i = 0; i < vertices(); ++i) f_.segment<3>(3 * i) += scene_.m[i] * scene_.g;
+      f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
     phase(times_.assembly);
     if (solver == Solver::ldlt) {
       s.generic_ldlt.compute(s.generic_A);  // ordering + symbolic + numeric, every step
@@ -722,7 +727,7 @@ void Simulator::implicit_step() {
     s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
   }
   if (gravity_term_)
-    for (int i = 0; i < vertices(); ++i) f_.segment<3>(3 * i) += scene_.m[i] * scene_.g;
+    f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
   phase(times_.assembly);
 
   if (solver == Solver::ldlt) {
@@ -742,20 +747,17 @@ void Simulator::implicit_step() {
     phase(times_.solve);
   } else {
     PreconditionedCG& cg = s.active_cg();
+    bool preconditioned = true;
     if (!s.constant) {
       try {
         cg.set_preconditioner(s.cgs.B);
-      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite
-        if (!(scene_.solver == Solver::automatic && s.ldl_built)) throw;
-        solver_ = Solver::ldlt;               // the automatic choice falls back for good
-        s.cg_failed = true;
-        implicit_step();
-        return;
+      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite:
+        preconditioned = false;               // handled below, as CG's own failure is
       }
     }
     phase(times_.factorisation);
-    int it;
-    if (s.cgs.u.identity() && scene_.skips.reduction) {
+    int it = -1;  // stays -1 when CG fails or could not be preconditioned
+    if (preconditioned && s.cgs.u.identity() && scene_.skips.reduction) {
       // Nothing pinned: the unknowns are the coordinates, so CG runs on v itself (warm start
       // from v^t, the answer v^{t+1}); no gather, no scatter.
       s.cgs.b = m3_.cwiseProduct(v_) + dt * f_;
@@ -763,7 +765,7 @@ void Simulator::implicit_step() {
       it = cg.solve(s.cgs.B, s.cgs.b, v_, scene_.cg_tolerance, scene_.cg_max_iterations);
       if (it >= 0) q_ += dt * v_;
       else v_ = s.cgs.x;
-    } else {
+    } else if (preconditioned) {
       s.cgs.gather(m3_, v_, f_, dt);
       it = cg.solve(s.cgs.B, s.cgs.b, s.cgs.x, scene_.cg_tolerance, scene_.cg_max_iterations);
       if (it >= 0) s.cgs.scatter(q_, v_, dt);

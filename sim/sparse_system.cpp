@@ -197,6 +197,10 @@ PreconditionedCG::PreconditionedCG(int slots, Preconditioner kind)
   if (kind == Preconditioner::multigrid) mg_ = std::make_unique<AggregationMultigrid>();
 }
 
+void PreconditionedCG::prepare(const BlockCsr& A) {
+  if (kind_ == Preconditioner::multigrid && !mg_->ready()) mg_->setup(A);
+}
+
 void PreconditionedCG::set_preconditioner(const BlockCsr& A) {
   if (kind_ == Preconditioner::multigrid) {
     if (!mg_->ready()) mg_->setup(A);

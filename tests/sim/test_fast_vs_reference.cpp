@@ -434,4 +434,29 @@ TEST(FastPath, CgRefusesAnIndefiniteMatrixAndAutomaticFallsBackToLdlt) {
   EXPECT_LT(max_diff(automatic.q(), ldlt.q()), 1e-10);
 }
 
+TEST(Simulator, RejectsBadScenesWithClearErrors) {
+  const wb::Mesh mesh = wb::chain(4, 0.1, 10.0, 0.01);
+  const auto rejects = [&](const std::string& what, auto&& spoil, const std::string& words) {
+    sim::SceneDesc d(mesh, Eigen::VectorXi::Constant(1, 0), g, 0.01, sim::Integrator::linearly_implicit);
+    spoil(d);
+    try {
+      sim::Simulator s(d);
+      ADD_FAILURE() << what << ": expected std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << what << ": " << e.what();
+    }
+  };
+  rejects("a negative mass", [](sim::SceneDesc& d) { d.m[2] = -0.01; }, "mass");
+  rejects("a spring end out of range", [](sim::SceneDesc& d) { d.springs.b[1] = 9; }, "spring end b");
+  rejects("a spring from a vertex to itself", [](sim::SceneDesc& d) { d.springs.b[1] = d.springs.a[1]; },
+          "to itself");
+  rejects("a spring listed twice", [](sim::SceneDesc& d) {
+    d.springs.a.push_back(d.springs.b[0]), d.springs.b.push_back(d.springs.a[0]);
+    d.springs.l0.push_back(0.1), d.springs.k.push_back(10.0);
+  }, "listed twice");
+  rejects("dt = 0", [](sim::SceneDesc& d) { d.dt = 0; }, "time step");
+  rejects("negative damping", [](sim::SceneDesc& d) { d.damping = -1; }, "damping");
+  rejects("a pin out of range", [](sim::SceneDesc& d) { d.pinned[0] = 4; }, "pin");
+}
+
 }  // namespace

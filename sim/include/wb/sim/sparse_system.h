@@ -96,6 +96,10 @@ class PreconditionedCG {
   /// Inverts the diagonal blocks of A (multigrid: builds the hierarchy at the first call, then
   /// refreshes its levels from A's values).
   void set_preconditioner(const BlockCsr& A);
+  /// Builds, once, what depends on A's values at the time but is kept after: the multigrid
+  /// hierarchy (its aggregates follow A's coupling strengths). Nothing for the Jacobi kinds;
+  /// without this call, set_preconditioner builds it on first use. Never throws for A's values.
+  void prepare(const BlockCsr& A);
   /// Solves A x = b from the initial guess in x (warm start) until |b - A x| <= tol |b| (the
   /// recurrence residual). Returns the iterations done, or -1 when CG met a direction p with
   /// p^T A p <= 0 (A is not positive definite) or did not converge in max_iterations.
