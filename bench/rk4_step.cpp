@@ -22,24 +22,14 @@
 #include "runge_kutta.h"
 #include "wb/sim/oscillator.h"
 
-#include <boost/numeric/odeint.hpp>
-
-#include <array>
 #include <iostream>
 #include <thread>
 
 namespace wb::bench {
 namespace {
 
-namespace ode = boost::numeric::odeint;
-
 volatile double sink = 0;  // keeps results alive
 
-struct Row {
-  std::string problem;
-  std::vector<Case> cases;
-  std::vector<Eigen::VectorXd> finals;  // the final state of each case (all must agree)
-};
 
 }  // namespace
 }  // namespace wb::bench
@@ -63,6 +53,29 @@ int main(int argc, char** argv) {
   // The chain's time budget: one force evaluation alone, and the per-step times it explains.
   double t_force = 0, t_chain_wb = 0, t_chain_od = 0, t_chain_gsl = 0;
   int chain_springs = 0;
+
+  // One problem's rows: each implementation's time against odeint's and GSL's, and the largest
+  // difference of its final state to odeint's (GSL's kept apart: its rk4 is RK4 at h/2); then
+  // the goals for the better of the two workbook cases (the first two).
+  const auto add_rows = [&](const std::string& problem, const std::vector<Case>& cases,
+                            const std::vector<const Eigen::VectorXd*>& finals, std::size_t i_od,
+                            std::size_t i_gsl, long N, double& agreement, double& gsl_difference) {
+    const double t_od = cases[i_od].min(), t_gsl = cases[i_gsl].min();
+    for (std::size_t i = 0; i < finals.size(); ++i) {
+      const double diff = (*finals[i] - *finals[i_od]).cwiseAbs().maxCoeff();
+      if (i == i_gsl)
+        gsl_difference = diff;
+      else
+        agreement = std::max(agreement, diff);
+      csv << problem << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
+      csv.end_row();
+      table.add({problem, cases[i].name, duration(cases[i].min()), duration(cases[i].median()),
+                 ratio(cases[i].min() / t_od), ratio(cases[i].min() / t_gsl)});
+    }
+    const double best = std::min(cases[0].min(), cases[1].min());
+    goals.add({problem, ratio(best / t_od), best <= 0.8 * t_od ? "<= 0.8x: met" : "<= 0.8x: NOT met",
+               ratio(best / t_gsl), best <= 0.1 * t_gsl ? "<= 0.1x: met" : "<= 0.1x: NOT met"});
+  };
 
   // --- the 1D spring: h = 0.01, q0 = 2, v0 = 0
   {
@@ -89,37 +102,15 @@ int main(int argc, char** argv) {
                        }
                      }, static_cast<double>(N * reps), {}});
     cases.push_back({"odeint runge_kutta4", [&] {
-                       for (int r = 0; r < reps; ++r) {
-                         std::array<double, 2> x{y0[0], y0[1]};
-                         ode::runge_kutta4<std::array<double, 2>> stepper;
-                         const auto system = [&p](const std::array<double, 2>& y,
-                                                  std::array<double, 2>& dydt, double) {
-                           p.deriv(y.data(), dydt.data());
-                         };
-                         for (long n = 0; n < N; ++n) stepper.do_step(system, x, static_cast<double>(n) * h, h);
-                         od << x[0], x[1];
-                       }
+                       for (int r = 0; r < reps; ++r) od = odeint::rk4(p, y0, h * static_cast<double>(N), N);
                      }, static_cast<double>(N * reps), {}});
     cases.push_back({"GSL rk4", [&] {
                        for (int r = 0; r < reps; ++r) gsl.run(y0, gs);
                      }, static_cast<double>(N * reps), {}});
     std::cout << "spring: " << N << " steps per run ..." << std::endl;
     run_rounds(cases, opt.rounds);
-    const Eigen::VectorXd* finals[] = {&ch, &fast, &od, &gs};
-    const double t_od = cases[2].min(), t_gsl = cases[3].min();
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const double diff = (*finals[i] - od).cwiseAbs().maxCoeff();
-      (i == 3 ? spring_gsl_difference : spring_agreement) = std::max(i == 3 ? 0.0 : spring_agreement, diff);
-      csv << "spring" << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
-      csv.end_row();
-      table.add({"spring", cases[i].name, duration(cases[i].min()), duration(cases[i].median()),
-                 ratio(cases[i].min() / t_od), ratio(cases[i].min() / t_gsl)});
-    }
-    gsl.run(y0, gs);
-    gsl_evaluations = static_cast<double>(gsl.evaluations()) / static_cast<double>(N);
-    const double best = std::min(cases[0].min(), cases[1].min());
-    goals.add({"spring", ratio(best / t_od), best <= 0.8 * t_od ? "<= 0.8x: met" : "<= 0.8x: NOT met",
-               ratio(best / t_gsl), best <= 0.1 * t_gsl ? "<= 0.1x: met" : "<= 0.1x: NOT met"});
+    add_rows("spring", cases, {&ch, &fast, &od, &gs}, 2, 3, N, spring_agreement, spring_gsl_difference);
+    gsl_evaluations = static_cast<double>(gsl.evaluations()) / static_cast<double>(N);  // its last run's
   }
 
   // --- the chain: 20 particles, gravity, one end pinned, h = 1e-3
@@ -163,14 +154,7 @@ int main(int argc, char** argv) {
                        }
                      }, static_cast<double>(N * reps), {}});
     cases.push_back({"odeint runge_kutta4", [&] {
-                       for (int r = 0; r < reps; ++r) {
-                         std::vector<double> x(y0.data(), y0.data() + y0.size());
-                         ode::runge_kutta4<std::vector<double>> stepper;
-                         const auto system = [&p](const std::vector<double>& y, std::vector<double>& dydt,
-                                                  double) { p.deriv(y.data(), dydt.data()); };
-                         for (long k = 0; k < N; ++k) stepper.do_step(system, x, static_cast<double>(k) * h, h);
-                         od = Eigen::Map<const Eigen::VectorXd>(x.data(), y0.size());
-                       }
+                       for (int r = 0; r < reps; ++r) od = odeint::rk4(p, y0, h * static_cast<double>(N), N);
                      }, static_cast<double>(N * reps), {}});
     cases.push_back({"GSL rk4", [&] {
                        for (int r = 0; r < reps; ++r) gsl.run(y0, gs);
@@ -205,23 +189,10 @@ int main(int argc, char** argv) {
       od = odeint::rk4(p, y0, h * static_cast<double>(C), C);
       GslRunner(ode_functions(p), GslMethod::rk4, h * static_cast<double>(C), static_cast<double>(C)).run(y0, gs);
     }
-    const Eigen::VectorXd* finals[] = {&ch, &fast, &general, &od, &gs};
-    const double t_od = cases[3].min(), t_gsl = cases[4].min();
+    add_rows("chain", cases, {&ch, &fast, &general, &od, &gs}, 3, 4, N, chain_agreement, chain_gsl_difference);
     chain_springs = scene.springs.size();
-    t_force = cases[5].min(), t_chain_wb = cases[1].min(), t_chain_od = t_od, t_chain_gsl = t_gsl;
-    for (std::size_t i = 0; i < 5; ++i) {
-      const double diff = (*finals[i] - od).cwiseAbs().maxCoeff();
-      (i == 4 ? chain_gsl_difference : chain_agreement) = std::max(i == 4 ? 0.0 : chain_agreement, diff);
-      csv << "chain" << cases[i].name << N << cases[i].min() * 1e9 << cases[i].median() * 1e9 << diff;
-      csv.end_row();
-      table.add({"chain", cases[i].name, duration(cases[i].min()), duration(cases[i].median()),
-                 ratio(cases[i].min() / t_od), ratio(cases[i].min() / t_gsl)});
-    }
-    gsl.run(y0, gs);
-    gsl_evaluations_chain = static_cast<double>(gsl.evaluations()) / static_cast<double>(N);
-    const double best = std::min(cases[0].min(), cases[1].min());
-    goals.add({"chain", ratio(best / t_od), best <= 0.8 * t_od ? "<= 0.8x: met" : "<= 0.8x: NOT met",
-               ratio(best / t_gsl), best <= 0.1 * t_gsl ? "<= 0.1x: met" : "<= 0.1x: NOT met"});
+    t_force = cases[5].min(), t_chain_wb = cases[1].min(), t_chain_od = cases[3].min(), t_chain_gsl = cases[4].min();
+    gsl_evaluations_chain = static_cast<double>(gsl.evaluations()) / static_cast<double>(N);  // its last run's
     sink = fast[0] + ch[0] + general[0] + gs[0] + f_force[3];
   }
   report.text("Time per step: minimum over " + std::to_string(opt.rounds) +

@@ -304,13 +304,15 @@ std::vector<Method> odeint_methods(const P& p, const ProblemSetup& setup) {
 
 struct Outcome {
   std::vector<std::unique_ptr<Run>> runs;
+  Eigen::VectorXd reference;  // GSL rk8pd at 1e-13: the final state every error is measured against
   double reference_check = nan_, exact_check = nan_;
 };
 
 Outcome sweep(const ProblemSetup& setup, const std::vector<Method>& methods, const Options& opt) {
   Outcome out;
   // The reference: GSL rk8pd at 1e-13, checked against rk8pd at 1e-11.
-  Eigen::VectorXd ref, loose;
+  Eigen::VectorXd& ref = out.reference;
+  Eigen::VectorXd loose;
   GslRunner(setup.ode, GslMethod::rk8pd, setup.T, 1e-13).run(setup.y0, ref);
   GslRunner(setup.ode, GslMethod::rk8pd, setup.T, 1e-11).run(setup.y0, loose);
   out.reference_check = (loose - ref).norm() / ref.norm();
@@ -492,9 +494,7 @@ int main(int argc, char** argv) {
     for (auto& m : odeint_methods(p, s)) methods.push_back(m);
     Outcome o = sweep(s, methods, opt);
     // the exact solution at T = 10 periods is the start state
-    Eigen::VectorXd ref;
-    GslRunner(s.ode, GslMethod::rk8pd, s.T, 1e-13).run(s.y0, ref);
-    o.exact_check = (ref - s.y0).norm() / s.y0.norm();
+    o.exact_check = (o.reference - s.y0).norm() / s.y0.norm();
     report_problem(s, o, opt, report, csv, goal);
     write_plot_data(s, o, opt);
   }
