@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
     }
     std::cout << "N = " << N << ": " << steps << " steps per run ..." << std::endl;
     run_rounds(cases, opt.rounds, /*warm_up=*/false);
-    const int unknowns = 3 * (N * N - 2);
+    const int unknowns = 3 * (N * N - static_cast<int>(scene.pinned.size()));
     const Eigen::VectorXd& q_ref = variants[0].q_end;
     double t_base = 0, t_ldlt = 0, t_cg = 0, t_mg = 0;
     std::string chosen;

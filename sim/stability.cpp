@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace wb::sim {
 
@@ -29,6 +31,10 @@ double stable_step_of_mode(Integrator integrator, const Oscillator& o, double h_
 
 double bisect_largest_stable(const std::function<bool(double)>& stable, double lo, double hi,
                              double rel_tol) {
+  if (!(0 < lo && lo < hi) || !stable(lo) || stable(hi))
+    throw std::invalid_argument("bisect_largest_stable: [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "] does not bracket the stability limit "
+                                "(it needs 0 < lo < hi, stable at lo and unstable at hi)");
   while (hi - lo > rel_tol * lo) {
     const double mid = std::sqrt(lo * hi) > lo && std::sqrt(lo * hi) < hi && hi > 4 * lo
                            ? std::sqrt(lo * hi)  // geometric steps while the bracket is wide

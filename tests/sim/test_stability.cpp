@@ -49,6 +49,15 @@ TEST(Stability, SymplecticEulerIsStableUpToZEquals2) {
   EXPECT_NEAR(z / 2.0, 1.0, 0.005) << "largest stable h w of symplectic Euler, theory 2";
 }
 
+TEST(Stability, BisectionRefusesABracketThatMissesTheLimit) {
+  const auto stable = [](double z) { return z <= 2.0; };
+  EXPECT_NEAR(sim::bisect_largest_stable(stable, 1.0, 4.0, 1e-9), 2.0, 1e-8);
+  EXPECT_THROW(sim::bisect_largest_stable(stable, 2.5, 4.0, 1e-6), std::invalid_argument)
+      << "unstable at both ends: the answer is not in [2.5, 4]";
+  EXPECT_THROW(sim::bisect_largest_stable(stable, 0.5, 1.5, 1e-6), std::invalid_argument)
+      << "stable at both ends: the answer is not in [0.5, 1.5]";
+}
+
 TEST(Stability, Rk4IsStableUpToZEquals2Sqrt2) {
   const auto stable = [](double z) { return stable_run(wb::rk4_step, "RK4", z); };
   ASSERT_TRUE(stable(1.0));

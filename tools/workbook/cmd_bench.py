@@ -4,6 +4,7 @@ writes the tables into one Markdown file, bench/out/summary.md.
 The programs time their cases side by side in interleaved rounds and keep the minimum (the
 machine is shared); --quick is the smoke test CI runs (under two minutes): coarse sweeps, few
 rounds, small scenes. Its numbers are for seeing that everything runs, not for quoting."""
+import csv
 import datetime
 import os
 import platform
@@ -63,9 +64,9 @@ def count_blocks(path):
 
 
 def read_csv(path):
-    lines = [l for l in path.read_text().splitlines() if l.strip()]
-    header = lines[0].split(",")
-    return [dict(zip(header, l.split(","))) for l in lines[1:]]
+    """The rows of a benchmark's CSV (harness Csv quotes a field that holds a comma)."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
 
 
 def plot_vars(out, script, extra):

@@ -18,9 +18,10 @@ double spectral_radius(Integrator integrator, const Oscillator& o, double h);
 /// (forward Euler and Heun without damping), h_max when every h up to h_max is.
 double stable_step_of_mode(Integrator integrator, const Oscillator& o, double h_max);
 
-/// Measurement: the largest x in [lo, hi] with stable(x) true, assuming stable(lo) and a
-/// single switch from stable to unstable in between (stable(lo) true, stable(hi) false: the
-/// caller checks both), by bisection until hi - lo <= rel_tol * lo.
+/// Measurement: the largest x in [lo, hi] with stable(x) true, assuming a single switch from
+/// stable to unstable in between, by bisection until hi - lo <= rel_tol * lo. Throws
+/// std::invalid_argument unless stable(lo) is true and stable(hi) false (a bracket that misses
+/// the limit would otherwise read as lo or hi).
 double bisect_largest_stable(const std::function<bool(double)>& stable, double lo, double hi,
                              double rel_tol);
 
