@@ -33,7 +33,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <thread>
 
 namespace wb::bench {
 namespace {
@@ -156,8 +155,7 @@ int main(int argc, char** argv) {
               "definite and CG applies; the baseline assembles the same matrix). Time "
               "per step: minimum over " + std::to_string(opt.rounds) +
               " interleaved rounds (median in the CSV). Load average at start: " +
-              num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) +
-              " cores.");
+              machine_load() + ".");
   Csv csv(opt, "cloth_scaling",
           {"N", "vertices", "unknowns", "variant", "steps", "time_per_step_min",
            "time_per_step_median", "assembly", "factorisation", "solve", "cg_iterations_per_step",

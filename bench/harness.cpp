@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -64,6 +65,10 @@ double load_average() {
   double x = -1;
   if (in) in >> x;
   return x;
+}
+
+std::string machine_load() {
+  return num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) + " cores";
 }
 
 Csv::Csv(const Options& options, const std::string& name, const std::vector<std::string>& header)

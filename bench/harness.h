@@ -55,6 +55,8 @@ void run_rounds(std::vector<Case>& cases, int rounds, bool warm_up = true);
 
 /// The machine's load average (1 minute) from /proc/loadavg, or -1.
 double load_average();
+/// "2.31 on 2 cores": the load average and the core count, for a report's text.
+std::string machine_load();
 
 /// A CSV file in the output folder: out/<name>.csv, one header line.
 class Csv {

@@ -23,7 +23,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <thread>
 
 int main(int argc, char** argv) {
   using namespace wb::bench;
@@ -118,9 +117,10 @@ int main(int argc, char** argv) {
   {
     const int n = opt.quick ? 16 : 32;
     const long steps = opt.quick ? 10 : 40;
-    wb::Mesh mesh = wb::grid_cloth(n, n, 1.0, 1.0, {1000.0, 100.0, 0.0}, 1.0);
+    const wb::Scene hanging = scaling_cloth(n);  // the cloth of the scaling benchmark (scenes.h)
+    wb::Mesh mesh = hanging.mesh;
     mesh.l0.setZero();
-    const Eigen::VectorXi pins = wb::top_corners(n, n);
+    const Eigen::VectorXi& pins = hanging.pinned;
     sim::SceneDesc scene(mesh, pins, gravity, 1.0 / 60, sim::Integrator::linearly_implicit);
     sim::Simulator once(scene);
     sim::SceneDesc every_step = scene;
@@ -171,8 +171,7 @@ int main(int argc, char** argv) {
               " interleaved rounds, each pair timed side by side. Goal: the precomputed path >= "
               "3x faster than the generic one, with the same result to 1e-13 (the largest "
               "difference of the final states, relative to the amplitude 2 for the spring and to "
-              "max |q0| for the cloth). Load average: " + num(load_average()) + " on " +
-              std::to_string(std::thread::hardware_concurrency()) + " cores.");
+              "max |q0| for the cloth). Load average: " + machine_load() + ".");
   report.table(table);
   return 0;
 }

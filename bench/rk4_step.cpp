@@ -23,7 +23,6 @@
 #include "wb/sim/oscillator.h"
 
 #include <iostream>
-#include <thread>
 
 namespace wb::bench {
 namespace {
@@ -205,8 +204,7 @@ int main(int argc, char** argv) {
               num(chain_agreement, 2) + " (rk4_step.csv, max_difference_to_odeint), GSL's to " +
               num(chain_gsl_difference, 2) + " (on the spring too, " + num(spring_gsl_difference, 2) + ") since its rk4 returns the two half steps of its "
               "step doubling (RK4 at h/2). Load average: " +
-              num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) +
-              " cores.");
+              machine_load() + ".");
   report.table(table);
   report.table(goals);
   report.text("Force evaluations per step: 4 for every RK4 here but GSL's, which makes " +

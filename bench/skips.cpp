@@ -5,7 +5,6 @@
 #include "scenes.h"
 
 #include <iostream>
-#include <thread>
 
 namespace wb::bench {
 namespace {
@@ -30,8 +29,10 @@ int main(int argc, char** argv) {
   Table table({"skip", "scene", "skip on", "skip off", "saving", "same states (max diff)"});
   const int N = opt.quick ? 16 : 32;
   const std::string grid = std::to_string(N) + "^2";
-  const wb::Mesh cloth = wb::grid_cloth(N, N, 1.0, 1.0, {1000.0, 100.0, 0.0}, 1.0);
-  const Eigen::VectorXi pins = wb::top_corners(N, N), none(0);
+  const wb::Scene hanging = scaling_cloth(N);  // the cloth of the scaling benchmark (scenes.h)
+  const wb::Mesh& cloth = hanging.mesh;
+  const Eigen::VectorXi& pins = hanging.pinned;
+  const Eigen::VectorXi none(0);
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   const double explicit_dt = 2e-4;  // below the explicit methods' bound 2 / omega_max ~ 7e-4
   const long explicit_steps = opt.quick ? 50 : 400, implicit_steps = opt.quick ? 4 : 20;
@@ -101,8 +102,7 @@ int main(int argc, char** argv) {
               std::to_string(rounds) + " interleaved rounds. Saving = 1 - on / off. The "
               "final states of both runs are compared (the skips change no math; the RK "
               "velocity stages and a CG run to 1e-8 change rounding only). Load average: " +
-              num(load_average()) + " on " + std::to_string(std::thread::hardware_concurrency()) +
-              " cores.");
+              machine_load() + ".");
   report.table(table);
   return 0;
 }

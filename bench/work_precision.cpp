@@ -39,7 +39,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <thread>
 
 namespace wb::bench {
 namespace {
@@ -92,20 +91,18 @@ Runner chapter_runner(const Dynamics& d, Step step, const std::string& name, con
   };
 }
 
-// Chapter 7's linearly-implicit step, every step assembling f and K (the course code).
+// Chapter 7's linearly-implicit step through its given driver wb::Simulation (simulate.h):
+// M and P made once, f and K assembled every step (the course code).
 Runner chapter7_runner(const Mesh& mesh, const Eigen::VectorXi& pinned, const Eigen::Vector3d& g,
                        const Eigen::VectorXd& y0, double T, long N) {
-  const auto M = std::make_shared<Eigen::SparseMatrix<double>>(mass_matrix(mesh.m));
-  const auto P = std::make_shared<Eigen::SparseMatrix<double>>(
-      selection_matrix(static_cast<int>(mesh.vertices()), pinned));
+  const auto sim = std::make_shared<Simulation>(Scene(mesh, pinned, g, T / static_cast<double>(N)));
   return [=](Eigen::VectorXd& y) {
     const Eigen::Index n = y0.size() / 2;
     MeshState s{y0.head(n), y0.tail(n)};
-    const double dt = T / static_cast<double>(N);
-    for (long k = 0; k < N; ++k) {
-      const Eigen::VectorXd f =
-          assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) + gravity_forces(s.q, mesh.m, g);
-      s = reduced_step(s.q, s.v, *M, assemble_stiffness(s.q, mesh.E, mesh.l0, mesh.k), f, *P, dt);
+    try {
+      for (long k = 0; k < N; ++k) s = sim->step(s);
+    } catch (const Diverged&) {
+      return false;
     }
     y.resize(2 * n);
     y << s.q, s.v;
@@ -476,8 +473,7 @@ int main(int argc, char** argv) {
   const Options opt = parse_options(argc, argv, "bench_work_precision",
                                     "work-precision: the workbook vs GSL vs Boost.Odeint");
   Report report(opt, "work_precision", "Run time against error (work-precision)");
-  report.text("Load average at start: " + num(load_average()) + " on " +
-              std::to_string(std::thread::hardware_concurrency()) + " cores.");
+  report.text("Load average at start: " + machine_load() + ".");
   Csv csv(opt, "work_precision", {"problem", "method", "family", "parameter", "value", "error",
                                   "energy_drift", "time_min", "time_median"});
   Table goal({"problem", "target", "workbook's best method"});
