@@ -33,7 +33,7 @@ class AggregationMultigrid {
   bool ready() const { return !levels_.empty(); }
   /// Refreshes every level from A's current values (same pattern as at setup).
   void update(const BlockCsr& A);
-  /// z = B r, one V-cycle.
+  /// z = B r, one cycle (a W-cycle below the finest level).
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
   /// Number of levels, the finest included; slots of level l.
   int levels() const { return static_cast<int>(levels_.size()); }

@@ -127,11 +127,11 @@ class Simulator {
   Energy energy() const;
 
   /// The largest stable time step of this explicit integrator on the scene linearised at the
-  /// start state (omega_max by power iteration on M^-1 K): 2/omega (symplectic Euler),
+  /// start state (omega_max by Lanczos on M^-1 K): 2/omega (symplectic Euler),
   /// 2 sqrt 2 / omega (RK4), with damping the bound of the top mode; infinite for the
   /// linearly-implicit step. Computed on first use.
   double stable_dt_bound() const;
-  /// omega_max of the start state (power iteration, 300 iterations).
+  /// omega_max of the start state (Lanczos, at most 120 iterations).
   double max_frequency() const;
 
   /// Which stages this scene built and which it skips, one per line.
