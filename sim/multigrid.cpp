@@ -54,22 +54,6 @@ double frobenius(const double* B) {
   return std::sqrt(s);
 }
 
-// The inverse of a symmetric 3x3 block (row-major, 9 numbers) as 6 numbers xx xy xz yy yz zz.
-void invert(const double* d, double* o) {
-  const double a = d[0], b = d[1], c = d[2], e = d[4], f = d[5], i = d[8];
-  const double A00 = e * i - f * f, A01 = c * f - b * i, A02 = b * f - c * e;
-  const double s = 1 / (a * A00 + b * A01 + c * A02);
-  o[0] = A00 * s, o[1] = A01 * s, o[2] = A02 * s;
-  o[3] = (a * i - c * c) * s, o[4] = (b * c - a * f) * s, o[5] = (a * e - b * b) * s;
-}
-
-// x_p = D_p^-1 s (D_p^-1 as 6 numbers)
-inline void solve_diag(const double* o, const double s[3], double* x) {
-  x[0] = o[0] * s[0] + o[1] * s[1] + o[2] * s[2];
-  x[1] = o[1] * s[0] + o[3] * s[1] + o[4] * s[2];
-  x[2] = o[2] * s[0] + o[4] * s[1] + o[5] * s[2];
-}
-
 }  // namespace
 
 int AggregationMultigrid::slots(int level) const {
@@ -188,7 +172,7 @@ void AggregationMultigrid::update(const BlockCsr& A) {
   for (Level& L : levels_) {
     const BlockCsr& M = *L.A;
     for (int p = 0; p < M.slots(); ++p)
-      invert(M.val.data() + 9 * M.row_start[static_cast<std::size_t>(p)], L.dinv.data() + 6 * p);
+      invert_sym3(M.val.data() + 9 * M.row_start[static_cast<std::size_t>(p)], L.dinv.data() + 6 * p);
   }
   const BlockCsr& C = *levels_.back().A;
   for (int p = 0; p < C.slots(); ++p)
@@ -232,7 +216,7 @@ void AggregationMultigrid::cycle(int l) {
   L.acc.setZero();
   for (int p = 0; p < n; ++p) {
     const double s[3] = {b[3 * p] - acc[3 * p], b[3 * p + 1] - acc[3 * p + 1], b[3 * p + 2] - acc[3 * p + 2]};
-    solve_diag(L.dinv.data() + 6 * p, s, x + 3 * p);
+    apply_sym3(L.dinv.data() + 6 * p, s[0], s[1], s[2], x + 3 * p);
     const double x0 = x[3 * p], x1 = x[3 * p + 1], x2 = x[3 * p + 2];
     for (int e = start[p] + 1; e < start[p + 1]; ++e) {
       const double* B = val + 9 * e;
@@ -296,7 +280,7 @@ void AggregationMultigrid::cycle(int l) {
       s[1] -= B[3] * u[0] + B[4] * u[1] + B[5] * u[2];
       s[2] -= B[6] * u[0] + B[7] * u[1] + B[8] * u[2];
     }
-    solve_diag(L.dinv.data() + 6 * p, s, x + 3 * p);
+    apply_sym3(L.dinv.data() + 6 * p, s[0], s[1], s[2], x + 3 * p);
   }
 }
 

@@ -216,12 +216,7 @@ void PreconditionedCG::set_preconditioner(const BlockCsr& A) {
       o[1] = o[2] = o[4] = 0;
       continue;
     }
-    // The inverse of the symmetric block [a b c; b e f; c f i] by its adjugate.
-    const double a = d[0], b = d[1], c = d[2], e = d[4], f = d[5], i = d[8];
-    const double A00 = e * i - f * f, A01 = c * f - b * i, A02 = b * f - c * e;
-    const double s = 1 / (a * A00 + b * A01 + c * A02);
-    o[0] = A00 * s, o[1] = A01 * s, o[2] = A02 * s;
-    o[3] = (a * i - c * c) * s, o[4] = (b * c - a * f) * s, o[5] = (a * e - b * b) * s;
+    invert_sym3(d, o);
   }
 }
 
@@ -249,9 +244,7 @@ int PreconditionedCG::solve(const BlockCsr& A, const Eigen::VectorXd& b, Eigen::
     r[i] = r0, r[i + 1] = r1, r[i + 2] = r2_;
     r2 += r0 * r0 + r1 * r1 + r2_ * r2_;
     if (mg) continue;
-    z[i] = w[0] * r0 + w[1] * r1 + w[2] * r2_;
-    z[i + 1] = w[1] * r0 + w[3] * r1 + w[4] * r2_;
-    z[i + 2] = w[2] * r0 + w[4] * r1 + w[5] * r2_;
+    apply_sym3(w, r0, r1, r2_, z + i);
     rz += r0 * z[i] + r1 * z[i + 1] + r2_ * z[i + 2];
   }
   if (mg && r2 > threshold) {
@@ -282,15 +275,12 @@ int PreconditionedCG::solve(const BlockCsr& A, const Eigen::VectorXd& b, Eigen::
       r[i] = r0, r[i + 1] = r1, r[i + 2] = r2_;
       r2 += r0 * r0 + r1 * r1 + r2_ * r2_;
       if (mg) continue;
-      const double z0 = w[0] * r0 + w[1] * r1 + w[2] * r2_;
-      const double z1 = w[1] * r0 + w[3] * r1 + w[4] * r2_;
-      const double z2 = w[2] * r0 + w[4] * r1 + w[5] * r2_;
-      z[i] = z0, z[i + 1] = z1, z[i + 2] = z2;
-      rz_next += r0 * z0 + r1 * z1 + r2_ * z2;
+      apply_sym3(w, r0, r1, r2_, z + i);
+      rz_next += r0 * z[i] + r1 * z[i + 1] + r2_ * z[i + 2];
     }
     ++it;
     if (r2 <= threshold) break;
-    if (mg) {  // z = one V-cycle on r
+    if (mg) {  // z = one multigrid cycle on r
       mg_->apply(r_, z_);
       rz_next = r_.dot(z_);
     }

@@ -46,6 +46,23 @@ constexpr int sym6(int r, int c) {
   return r <= c ? (r == 0 ? c : (r == 1 ? 2 + c : 5)) : (c == 0 ? r : (c == 1 ? 2 + r : 5));
 }
 
+/// The inverse of a symmetric 3x3 block d (row-major, 9 numbers) by its adjugate, written as
+/// 6 numbers o (xx xy xz yy yz zz).
+inline void invert_sym3(const double* d, double* o) {
+  const double a = d[0], b = d[1], c = d[2], e = d[4], f = d[5], i = d[8];
+  const double A00 = e * i - f * f, A01 = c * f - b * i, A02 = b * f - c * e;
+  const double s = 1 / (a * A00 + b * A01 + c * A02);
+  o[0] = A00 * s, o[1] = A01 * s, o[2] = A02 * s;
+  o[3] = (a * i - c * c) * s, o[4] = (b * c - a * f) * s, o[5] = (a * e - b * b) * s;
+}
+
+/// x = O s for a symmetric 3x3 O given as 6 numbers (xx xy xz yy yz zz).
+inline void apply_sym3(const double* o, double s0, double s1, double s2, double* x) {
+  x[0] = o[0] * s0 + o[1] * s1 + o[2] * s2;
+  x[1] = o[1] * s0 + o[3] * s1 + o[4] * s2;
+  x[2] = o[2] * s0 + o[4] * s1 + o[5] * s2;
+}
+
 /// The upper triangle of A (column-major, scalar) with the indices of its values.
 struct UpperCsc {
   Eigen::SparseMatrix<double> A;
