@@ -37,8 +37,12 @@ for tool in emcc node npm; do
 done
 [[ -x /usr/bin/chromium ]] || { echo "demo test: /usr/bin/chromium not found (apt-get install chromium)" >&2; exit 1; }
 
-if [[ ! -d "$HERE/node_modules/playwright-core" ]]; then
-  echo "== installing playwright-core (npm ci; it never downloads a browser)"
+"$HERE/check_node.sh"
+# (Re)install when playwright-core is missing or is not the version package.json pins.
+pinned="$(sed -n 's/.*"playwright-core": *"\([^"]*\)".*/\1/p' "$HERE/package.json")"
+installed="$(sed -n 's/^  "version": *"\([^"]*\)".*/\1/p' "$HERE/node_modules/playwright-core/package.json" 2>/dev/null || true)"
+if [[ $installed != "$pinned" ]]; then
+  echo "== installing playwright-core $pinned (npm ci; it never downloads a browser)"
   (cd "$HERE" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
 fi
 
