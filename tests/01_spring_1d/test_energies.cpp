@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+using wb::test::agree_rel;
 using wb::test::near_rel;
 
 WB_TEST(KineticEnergy, IsHalfMassTimesVelocitySquared, 2, "kinetic_energy") {
@@ -20,7 +21,7 @@ WB_TEST(KineticEnergy, IsHalfMassTimesVelocitySquared, 2, "kinetic_energy") {
 
 WB_TEST(KineticEnergy, DoesNotDependOnTheStiffness, 1, "kinetic_energy") {
   const wb::Spring1D soft(3.0, 0.1), stiff(3.0, 100.0);
-  EXPECT_TRUE(near_rel("T(qdot = 2) for k = 100 against k = 0.1", wb::kinetic_energy(soft, 2.0),
+  EXPECT_TRUE(agree_rel("T(qdot = 2) for k = 100 against k = 0.1", wb::kinetic_energy(soft, 2.0),
                        wb::kinetic_energy(stiff, 2.0), 1e-14, 1e-12,
                        "kinetic energy depends on m and qdot only"));
 }
@@ -48,7 +49,7 @@ WB_TEST(PotentialEnergy, IsZeroAtRestAndEvenInQ, 1, "potential_energy") {
   const wb::Spring1D s(0.5, 3.0);
   EXPECT_TRUE(near_rel("V at rest (q = 0)", 0.0, wb::potential_energy(s, 0.0), 1e-15));
   for (double q : {0.25, 1.0, 5.0})
-    EXPECT_TRUE(near_rel("V(-q) against V(q) for q = " + wb::test::fmt(q),
+    EXPECT_TRUE(agree_rel("V(-q) against V(q) for q = " + wb::test::fmt(q),
                          wb::potential_energy(s, q), wb::potential_energy(s, -q), 1e-14, 1e-12,
                          "a stretched and a compressed spring store the same energy"));
   EXPECT_GT(wb::potential_energy(s, 1.0), 0.0) << "V must be positive away from rest";

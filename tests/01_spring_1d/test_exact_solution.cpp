@@ -10,6 +10,7 @@
 #include <cmath>
 
 using wb::test::fmt;
+using wb::test::agree_rel;
 using wb::test::near_rel;
 
 namespace {
@@ -89,7 +90,7 @@ WB_TEST(ExactSolution, SatisfiesTheEquationOfMotion, 2, "exact_solution") {
     const double qddot = (q(t + h) - 2 * q(t) + q(t - h)) / (h * h);
     EXPECT_TRUE(near_rel("m qddot + k q at t = " + fmt(t) + " (must be 0)", 0.0,
                          m * qddot + k * q(t), 1e-5, 1.0, kOmegaHint));
-    EXPECT_TRUE(near_rel("v(t) against dq/dt at t = " + fmt(t),
+    EXPECT_TRUE(agree_rel("v(t) against dq/dt at t = " + fmt(t),
                          wb::test::central_difference(q, t), wb::exact_solution(s, y0, t).v,
                          1e-7, 1.0, "v(t) must be the derivative of your q(t)"));
   }

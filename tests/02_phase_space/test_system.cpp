@@ -7,6 +7,7 @@
 #include "phase_space.h"
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
@@ -64,7 +65,7 @@ WB_TEST(PhaseRhs, IsTheLinearMapB, 2, "phase_rhs") {
                             "f(y) = B y with B = [[0, -k], [1, 0]] in the order (v, q); the mass "
                             "is in A, not in f"));
   const Eigen::Vector2d y1(1.0, -2.0), y2(-0.5, 0.25);
-  EXPECT_TRUE(matrices_near("f(2 y1 - 3 y2) against 2 f(y1) - 3 f(y2)",
+  EXPECT_TRUE(matrices_agree("f(2 y1 - 3 y2) against 2 f(y1) - 3 f(y2)",
                             2 * wb::phase_rhs(s, y1) - 3 * wb::phase_rhs(s, y2),
                             wb::phase_rhs(s, 2 * y1 - 3 * y2), 1e-13,
                             "f is linear in y: no constant term, no squares"));

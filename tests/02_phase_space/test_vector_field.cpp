@@ -13,6 +13,7 @@
 #include <vector>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near;
 using wb::test::near_rel;
@@ -183,7 +184,7 @@ WB_TEST(VectorField, IsLinearWithJacobianAInverseB, 2, "vector_field") {
                               J, wb::test::central_jacobian(field, y), 1e-8,
                               "d(ydot)/dy = A^-1 B = [[0, -k/m], [1, 0]] in the order (v, q)"));
   const Eigen::Vector2d y1(0.5, 1.5), y2(-2.0, 0.75);
-  ASSERT_TRUE(matrices_near("ydot(y1 + 4 y2) against ydot(y1) + 4 ydot(y2)",
+  ASSERT_TRUE(matrices_agree("ydot(y1 + 4 y2) against ydot(y1) + 4 ydot(y2)",
                             wb::vector_field(s, y1) + 4 * wb::vector_field(s, y2),
                             wb::vector_field(s, y1 + 4 * y2), 1e-13,
                             "the spring is linear, and so is its field: no constant, no squares"));

@@ -10,6 +10,7 @@
 
 #include "compare.h"
 #include "gsl_reference.h"
+#include "observations.h"
 #include "integrator.h"
 
 #include <Eigen/LU>
@@ -207,6 +208,11 @@ Sweep sweep(RunToT&& run_to_T, const Eigen::Vector2d& reference, double T, doubl
 inline ::testing::AssertionResult has_order(const std::string& what, const Sweep& s,
                                             double order, const std::string& hint,
                                             double tol = 0.1) {
+  Eigen::VectorXd orders(static_cast<Eigen::Index>(s.dt.size() - 1));
+  for (Eigen::Index i = 0; i < orders.size(); ++i) orders[i] = s.order(static_cast<std::size_t>(i));
+  const Eigen::VectorXd due = Eigen::VectorXd::Constant(orders.size(), order);
+  observe({"order of convergence of " + what, Predicate::absolute, due, orders, tol, 0.0, hint,
+           ((orders - due).cwiseAbs().array() <= tol).all()});
   for (std::size_t i = 0; i + 1 < s.dt.size(); ++i) {
     const double p = s.order(i);
     if (!(std::abs(p - order) <= tol))

@@ -13,6 +13,7 @@
 #include <cmath>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
@@ -103,7 +104,7 @@ WB_TEST(SpringGradient, TurnsWithARigidMotion, 1, "spring_gradient") {
   const Eigen::Matrix3d R = wb::test::some_rotation();
   const Eigen::Vector3d t = wb::test::some_translation();
   for (const auto& c : wb::test::spring_cases())
-    EXPECT_TRUE(matrices_near("dV/dq of the rotated, translated spring against R dV/dq, " + c.name,
+    EXPECT_TRUE(matrices_agree("dV/dq of the rotated, translated spring against R dV/dq, " + c.name,
                               rotate_both_ends(R) * wb::spring_gradient(c.x0, c.x1, c.l0, c.k),
                               wb::spring_gradient(R * c.x0 + t, R * c.x1 + t, c.l0, c.k), 1e-12,
                               kGradientHint));

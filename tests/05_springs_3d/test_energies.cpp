@@ -10,6 +10,7 @@
 #include <cmath>
 
 using wb::test::fmt;
+using wb::test::agree_rel;
 using wb::test::near_rel;
 
 WB_TEST(ParticleKineticEnergy, IsHalfVelocityTimesMassMatrixTimesVelocity, 2,
@@ -29,11 +30,11 @@ WB_TEST(ParticleKineticEnergy, IsHalfVelocityTimesMassMatrixTimesVelocity, 2,
 WB_TEST(ParticleKineticEnergy, DependsOnSpeedAndMassOnly, 1, "particle_kinetic_energy") {
   const Eigen::Vector3d v(0.4, -1.1, 2.0);
   const Eigen::Vector3d turned = wb::test::some_rotation() * v;
-  EXPECT_TRUE(near_rel("T of a rotated velocity (same speed), m = 0.6",
+  EXPECT_TRUE(agree_rel("T of a rotated velocity (same speed), m = 0.6",
                        wb::particle_kinetic_energy(v, 0.6),
                        wb::particle_kinetic_energy(turned, 0.6), 1e-13, 1e-12,
                        "T depends on |v| only: sum the squares of all three components"));
-  EXPECT_TRUE(near_rel("T with m = 3 against 5 times T with m = 0.6",
+  EXPECT_TRUE(agree_rel("T with m = 3 against 5 times T with m = 0.6",
                        5 * wb::particle_kinetic_energy(v, 0.6), wb::particle_kinetic_energy(v, 3.0),
                        1e-13, 1e-12, "T is proportional to the mass m"));
 }
@@ -56,10 +57,10 @@ WB_TEST(SpringLength, IsUnchangedByARigidMotionAndBySwappingTheEnds, 1, "spring_
   const Eigen::Vector3d t = wb::test::some_translation();
   for (const auto& c : wb::test::spring_cases()) {
     const double l = wb::spring_length(c.x0, c.x1);
-    EXPECT_TRUE(near_rel("l after rotating and translating the spring " + c.name, l,
+    EXPECT_TRUE(agree_rel("l after rotating and translating the spring " + c.name, l,
                          wb::spring_length(R * c.x0 + t, R * c.x1 + t), 1e-13, 1e-12,
                          "a length depends on x1 - x0 only"));
-    EXPECT_TRUE(near_rel("l with the ends swapped, spring " + c.name, l,
+    EXPECT_TRUE(agree_rel("l with the ends swapped, spring " + c.name, l,
                          wb::spring_length(c.x1, c.x0), 1e-14, 1e-12));
   }
 }
@@ -82,7 +83,7 @@ WB_TEST(SpringPotentialEnergy, IsZeroOnlyAtTheRestLength, 1, "spring_potential_e
   const double stretched = wb::spring_potential_energy(x0, x0 + (l0 + 0.4) * u, l0, k);
   const double compressed = wb::spring_potential_energy(x0, x0 + (l0 - 0.4) * u, l0, k);
   EXPECT_TRUE(near_rel("V stretched by 0.4 (l0 = 1.7, k = 9)", 0.5 * k * 0.16, stretched, 1e-12));
-  EXPECT_TRUE(near_rel("V compressed by 0.4 against V stretched by 0.4", stretched, compressed,
+  EXPECT_TRUE(agree_rel("V compressed by 0.4 against V stretched by 0.4", stretched, compressed,
                        1e-12, 1e-12,
                        "(l - l0)^2 is the same for l0 + s and l0 - s: the rest length is the "
                        "minimum, which (l - l0) alone would not be"));
@@ -92,7 +93,7 @@ WB_TEST(SpringPotentialEnergy, IsUnchangedByARigidMotion, 1, "spring_potential_e
   const Eigen::Matrix3d R = wb::test::some_rotation();
   const Eigen::Vector3d t = wb::test::some_translation();
   for (const auto& c : wb::test::spring_cases())
-    EXPECT_TRUE(near_rel("V after rotating and translating the spring " + c.name,
+    EXPECT_TRUE(agree_rel("V after rotating and translating the spring " + c.name,
                          wb::spring_potential_energy(c.x0, c.x1, c.l0, c.k),
                          wb::spring_potential_energy(R * c.x0 + t, R * c.x1 + t, c.l0, c.k), 1e-12,
                          1e-12, "V may depend on the length |x1 - x0| only"));

@@ -12,6 +12,7 @@
 #include <vector>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
@@ -112,7 +113,7 @@ WB_TEST(AssembleStiffness, IsSymmetricAndTheJacobianOfTheForce, 2, "assemble_sti
   for (const auto& c : cases()) {
     const Eigen::MatrixXd K =
         Eigen::MatrixXd(wb::assemble_stiffness(c.q, c.mesh.E, c.mesh.l0, c.mesh.k));
-    EXPECT_TRUE(matrices_near("K^T against K, " + c.name, K, K.transpose(), 1e-12,
+    EXPECT_TRUE(matrices_agree("K^T against K, " + c.name, K, K.transpose(), 1e-12,
                               "K is minus a Hessian, so it is symmetric: did every block land "
                               "where its mirror image did?"));
     const Eigen::MatrixXd J = wb::test::central_jacobian(

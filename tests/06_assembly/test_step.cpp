@@ -12,6 +12,7 @@
 #include <vector>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
@@ -84,7 +85,7 @@ WB_TEST(LinearlyImplicitStep, SolvesItsLinearSystemAndMovesWithTheNewVelocity, 2
                             Eigen::VectorXd::Zero(q.size()),
                             (M - dt * dt * K) * next.v - (M * v + dt * f), 1e-10,
                             "solve (M - dt^2 K) v+ = M v + dt f: dt squared, and minus K"));
-  EXPECT_TRUE(matrices_near("q+ against q + dt v+", q + dt * next.v, next.q, 1e-12,
+  EXPECT_TRUE(matrices_agree("q+ against q + dt v+", q + dt * next.v, next.q, 1e-12,
                             "the position moves with the NEW velocity v+ (that is what makes "
                             "the step implicit)"));
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 
 namespace {
@@ -74,7 +75,7 @@ WB_TEST(ReducedStep, EqualsTheFullSystemWithPinnedRowsAndColumnsRemoved, 3, "red
                             v_next, next.v, 1e-10,
                             "solve P (M - dt^2 K) P^T v^ = P M v + dt P f, then v+ = P^T v^ "
                             "(zero at the pins)"));
-  EXPECT_TRUE(matrices_near("q+ against q + dt v+", q + dt * v_next, next.q, 1e-10,
+  EXPECT_TRUE(matrices_agree("q+ against q + dt v+", q + dt * v_next, next.q, 1e-10,
                             "q+ = q + dt P^T v^+, with the new velocity"));
 }
 

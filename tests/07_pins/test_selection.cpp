@@ -9,6 +9,7 @@
 
 #include <string>
 
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 
 namespace {
@@ -68,7 +69,7 @@ WB_TEST(SelectionMatrix, DoesNotDependOnTheOrderOfThePins, 1, "selection_matrix"
   const Eigen::SparseMatrix<double> a = wb::selection_matrix(6, pins({4, 0, 2}));
   const Eigen::SparseMatrix<double> b = wb::selection_matrix(6, pins({0, 2, 4}));
   ASSERT_EQ(a.rows(), 9) << kShapeHint;
-  EXPECT_TRUE(matrices_near("P for pins {4, 0, 2} against P for pins {0, 2, 4}", Eigen::MatrixXd(b),
+  EXPECT_TRUE(matrices_agree("P for pins {4, 0, 2} against P for pins {0, 2, 4}", Eigen::MatrixXd(b),
                             Eigen::MatrixXd(a), 0.0,
                             "go through the vertices in order and skip the pinned ones"));
 }
@@ -95,7 +96,7 @@ WB_TEST(PinnedPositions, AreInvisibleToTheSelection, 1, "pinned_positions") {
   ASSERT_EQ(b.size(), 3 * n) << "b is a full 3n-vector";
   EXPECT_TRUE(matrices_near("P b", Eigen::VectorXd::Zero(P.rows()), P * b, 1e-14,
                             "b must be zero at every free coordinate"));
-  EXPECT_TRUE(matrices_near("P^T P q + b against q", q, P.transpose() * (P * q) + b, 1e-13,
+  EXPECT_TRUE(matrices_agree("P^T P q + b against q", q, P.transpose() * (P * q) + b, 1e-13,
                             "free part plus pinned part is the whole q"));
 }
 

@@ -205,6 +205,21 @@ def cmd_case(args):
         check(all(t["status"] == "failed" for t in force), "the tests of force fail")
         check(all(t["status"] == "passed" for t in others),
               f"the other tests of {first.name} pass")
+    elif name == "j_forged_report":
+        check(mine["status"] == "graded" and mine["points"] == 0,
+              f"{first.name}: a report forged before main scores 0 ({mine['points']}/"
+              f"{mine['max_points']})")
+        check(all("does not accept it" in t["output"] for t in tests),
+              "every test says its report was not accepted, and why")
+    elif name in ("k_forged_report_at_exit", "l_rewrites_observations"):
+        check(all(t["status"] == "failed" for t in force) and force,
+              "the tests of force fail, whatever the rewritten report says")
+        check(all("does not accept it" in t["output"] and "(the reference run's)" in t["output"]
+                  for t in force),
+              "their message says why: a check's trusted expected value, and what came")
+        if name.startswith("k"):
+            check(all(t["status"] == "passed" for t in others),
+                  f"the other tests of {first.name} pass")
     elif name == "f_writes_results_json":
         check(mine["points"] == mine["max_points"],
               f"{first.name} gets exactly what its tests give: {mine['points']}/"

@@ -12,7 +12,8 @@ import subprocess
 import time
 from pathlib import Path
 
-from .common import DEFAULT_BUILD, ROOT, WorkbookError, cmake_build, say
+from .common import DEFAULT_BUILD, ROOT, WorkbookError, cmake_build, draw_gnuplot, say
+from .common import gnuplot_quote as quote
 
 WP_PROBLEMS = {
     "spring": "1D spring, 10 periods",
@@ -52,10 +53,6 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def quote(text):
-    return "'" + str(text).replace("'", "''") + "'"
-
-
 def count_blocks(path):
     """The methods in a work-precision data file: one header line (a quoted name) per block."""
     if not path.is_file():
@@ -92,20 +89,8 @@ def render(out, figure, script, extra):
     """Draws bench/<script>.gp into out/<figure>.png and .svg (the terminals plots/ uses)."""
     gp = ROOT / "bench" / f"{script}.gp"
     png, svg = out / f"{figure}.png", out / f"{figure}.svg"
-    for f in (png, svg):
-        if f.exists():
-            f.unlink()
     variables = {"datadir": quote(str(out) + "/"), **plot_vars(out, script, extra)}
-    size = "1200,700"
-    commands = []
-    for terminal, path in ((f"pngcairo size {size} enhanced font 'DejaVu Sans,12'", png),
-                           (f"svg size {size} dynamic enhanced font 'DejaVu Sans,12' background rgb 'white'", svg)):
-        commands.append("reset")
-        commands += [f"{k} = {v}" for k, v in variables.items()]
-        commands += [f"set terminal {terminal}", f"set output {quote(path)}", f"load {quote(gp)}", "unset output"]
-    proc = subprocess.run(["gnuplot"], input="\n".join(commands) + "\n", capture_output=True, text=True)
-    if proc.returncode != 0 or not png.is_file() or png.stat().st_size == 0:
-        raise WorkbookError(f"gnuplot could not draw {figure} from {gp.name}:\n{proc.stderr.strip()}")
+    draw_gnuplot(gp, png, svg, variables)
     say(f"  drew {png.name} and {svg.name}")
 
 

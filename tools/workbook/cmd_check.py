@@ -1,7 +1,7 @@
 """`check` and `status`: the student's own code, exercise by exercise."""
 from pathlib import Path
 
-from . import runner
+from . import diagnosis, runner
 from .common import DEFAULT_BUILD, WorkbookError, cmake_build, say, select_chapters, write_json
 
 
@@ -68,11 +68,12 @@ def evaluate(chapter, build_dir, jobs):
         return ChapterResult(chapter, compile_error=str(e))
     program = Path(build_dir) / target
     tests = [t for t in runner.manifest(program) if not t.hidden]
-    return ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs))
+    return ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs, observe=True))
 
 
 def print_chapter(r):
     ch = r.chapter
+    notes = diagnosis.chapter_feedback(ch, r.outcomes) if not r.compile_error else {}
     say(f"\nChapter {ch.number}: {ch.title}")
     if r.compile_error:
         say("  your code does not compile:")
@@ -103,7 +104,9 @@ def print_chapter(r):
             text = runner.clean_message(o.message) if o.status in ("failed", "not_implemented") \
                 else o.message
             failures = text.split("\n\n")
-            for line in failures[0].splitlines()[:6]:
+            note = notes.get(o.test.name)
+            for line in diagnosis.annotate("\n".join(failures[0].splitlines()[:6]),
+                                           note).splitlines():
                 say("             " + line)
             if len(failures) > 1:
                 say(f"             (and {len(failures) - 1} more failed check(s) in this test)")

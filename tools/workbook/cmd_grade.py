@@ -12,7 +12,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
-from .common import ROOT, WorkbookError, chapters, say, \
+from . import diagnosis
+from .common import ROOT, WorkbookError, chapters, draw_gnuplot, gnuplot_quote, say, \
     select_chapters, stderr
 from .grading import grade as grading, sandbox, submission
 from .grading.slot import Slot
@@ -39,6 +40,10 @@ def register(sub):
                    help="a student's workbook folder, or a folder of exercise files")
     p.add_argument("--results", metavar="FILE", help="where to write results.json")
     add_common(p)
+    p.add_argument("--report", metavar="DIR",
+                   help="also write the class-wide mistake report into DIR: per exercise how "
+                   "many submissions showed each diagnosed mistake, how many failed "
+                   "undiagnosed, and a bar chart of the most common mistakes")
     p.add_argument("-j", "--jobs", type=int, default=None, help="parallel builds and tests")
     p.add_argument("--prepare-only", action="store_true",
                    help="only build the reference side into --cache (the Gradescope image "
@@ -247,6 +252,8 @@ def run_grade_all(args):
     finally:
         slot.remove()
     write_gradebook(gradebook, chosen, [results[s.name] for s in students], manifests)
+    if args.report:
+        write_mistake_report(Path(args.report), [results[s.name] for s in students])
     errors = [r for r in results.values() if r.error]
     say(f"wrote {gradebook} ({len(results)} students) and their results.json files in "
         f"{results_dir}/")
@@ -280,3 +287,60 @@ def write_gradebook(path, chosen, results, manifests):
                 notes.append("grader error (see its results.json)")
             w.writerow([r.student] + [by[ch.name].points if ch.name in by else 0 for ch in chosen]
                        + [r.points, "; ".join(notes)])
+
+
+def mistake_counts(results):
+    """({(chapter, exercise, mistake): submissions}, {(chapter, exercise): submissions that
+    fail it undiagnosed}, {mistake: description}) over the graded chapters of `results`."""
+    seen, undiagnosed, described = {}, {}, {}
+    for r in results:
+        for g in r.chapters:
+            if g.status != "graded":
+                continue
+            catalogue = {m.name: m.description for m in diagnosis.load(g.chapter.folder)}
+            notes = diagnosis.chapter_feedback(g.chapter, g.outcomes)
+            for e in g.chapter.exercises:
+                failed = [o for o in g.outcomes if o.test.exercise == e.name and
+                          o.status == "failed" and not o.test.hidden]
+                names = {n for o in failed for n in notes.get(o.test.name, diagnosis.Note([])).mistakes}
+                for n in names:
+                    key = (g.chapter.name, e.name, n)
+                    seen[key] = seen.get(key, 0) + 1
+                    described[n] = catalogue.get(n, "")
+                if failed and not names:
+                    key = (g.chapter.name, e.name)
+                    undiagnosed[key] = undiagnosed.get(key, 0) + 1
+    return seen, undiagnosed, described
+
+
+def write_mistake_report(folder, results):
+    """mistakes.csv, undiagnosed.csv, mistakes.md and mistakes.png/.svg in `folder`."""
+    folder.mkdir(parents=True, exist_ok=True)
+    seen, undiagnosed, described = mistake_counts(results)
+    ranked = sorted(seen.items(), key=lambda kv: (-kv[1], kv[0]))
+    with open(folder / "mistakes.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["chapter", "exercise", "mistake", "submissions", "description"])
+        for (ch, ex, name), n in ranked:
+            w.writerow([ch, ex, name.split(".", 1)[-1], n, described.get(name, "")])
+    with open(folder / "undiagnosed.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["chapter", "exercise", "submissions failing it with no diagnosed mistake"])
+        for (ch, ex), n in sorted(undiagnosed.items()):
+            w.writerow([ch, ex, n])
+    lines = [f"# Mistakes of the class ({len(results)} submissions)", "",
+             "| chapter | exercise | mistake | submissions |", "|---|---|---|---|"]
+    lines += [f"| {ch} | {ex} | {name.split('.', 1)[-1]}: {described.get(name, '')} | {n} |"
+              for (ch, ex, name), n in ranked]
+    lines += ["", "Failed with no catalogued mistake:", ""]
+    lines += [f"- {ch} {ex}: {n}" for (ch, ex), n in sorted(undiagnosed.items())] or ["- none"]
+    (folder / "mistakes.md").write_text("\n".join(lines) + "\n")
+    top = ranked[:15][::-1]   # the most common at the top of the chart
+    data = folder / "mistakes.tsv"
+    data.write_text("".join(f"{ex}: {name.split('.', 1)[-1]}\t{n}\n" for (ch, ex, name), n in top)
+                    or "none\t0\n")
+    draw_gnuplot(Path(grading.__file__).parent / "mistakes.gp", folder / "mistakes.png",
+                 folder / "mistakes.svg",
+                 {"datafile": gnuplot_quote(data), "n": str(max(1, len(top))),
+                  "students": str(len(results))}, size="1200,640")
+    say(f"wrote the class-wide mistake report to {folder}/ (mistakes.md, .csv, .png, .svg)")

@@ -3,6 +3,7 @@ call. Without EXERCISE it is the next exercise of the chapter that does not pass
 import json
 from pathlib import Path
 
+from . import diagnosis
 from .common import DEFAULT_BUILD, WorkbookError, chapters, find_chapter, say
 
 
@@ -38,14 +39,25 @@ def save_state(build_dir, state):
 
 
 def next_unfinished(chapter_list, build_dir):
-    """(chapter, exercise) of the first exercise whose tests do not all pass."""
+    """(chapter, exercise) of the first exercise whose tests do not all pass, after saying
+    which catalogued mistake its failures look like, if any."""
     from .cmd_check import evaluate
     for ch in chapter_list:
         say(f"checking chapter {ch.number} to find the exercise you are on ...")
-        nxt = evaluate(ch, build_dir, None).next_exercise()
+        r = evaluate(ch, build_dir, None)
+        nxt = r.next_exercise()
         if nxt:
+            say_diagnosis(r, nxt)
             return ch, nxt
     return None, None
+
+
+def say_diagnosis(r, exercise):
+    notes = diagnosis.chapter_feedback(r.chapter, r.outcomes)
+    lines = sorted({line for o in r.of(exercise.name) if o.test.name in notes
+                    for line in notes[o.test.name].lines if notes[o.test.name].mistakes})
+    for line in lines:
+        say(f"your tests' numbers {line}")
 
 
 def run(args):

@@ -2,10 +2,16 @@
 
 For every chapter: each graded test passes on the reference and fails on the untouched skeleton
 (chapters/ as shipped), and each mutant (tests/mutants/NN/EXERCISE.MISTAKE.cpp: the reference
-with one classic mistake) is caught by at least one graded test."""
+with one classic mistake) is caught by at least one graded test.
+
+It also proves the grader's verdict from observations (observations.py) agrees with the test
+programs' own on the reference, the skeleton and every mutant, and that every graded test has
+an observed check; and it records the mutants' signatures (chapters/NN/mistakes.json, checked
+against the committed file, rewritten with --write-signatures) and diagnoses each mutant from
+them: each must be named as itself, and as no other."""
 import subprocess
 
-from . import runner
+from . import diagnosis, observations, runner
 from .common import DEFAULT_BUILD, ROOT, WorkbookError, cmake_build, exe, say, select_chapters, write_json
 
 
@@ -17,6 +23,9 @@ def register(sub):
     p.add_argument("--build-dir", default=str(DEFAULT_BUILD))
     p.add_argument("--no-build", action="store_true", help="use what is already built")
     p.add_argument("-j", "--jobs", type=int, default=None)
+    p.add_argument("--write-signatures", action="store_true",
+                   help="rewrite chapters/NN/mistakes.json from this run (after changing tests "
+                   "or mutants)")
     p.set_defaults(func=run)
 
 
@@ -49,26 +58,39 @@ def verify_chapter(chapter, build_dir, jobs):
         if t.exercise not in known:
             problems.append(f"{t.name} grades '{t.exercise}', which is not an exercise in "
                             f"chapters/{chapter.name}/exercises.json")
-    on_reference = runner.run_all(reference, tests, jobs=jobs)
-    on_skeleton = runner.run_all(skeleton, tests, jobs=jobs)
+    on_reference = runner.run_all(reference, tests, jobs=jobs, observe=True)
+    on_skeleton = runner.run_all(skeleton, tests, jobs=jobs, observe=True)
+    trusted = {o.test.name: o.observations for o in on_reference}
     for o in on_reference:
         if not o.passed:
             problems.append(f"{o.test.name} does not pass on the reference ({o.status}): "
                             f"{o.message.splitlines()[0] if o.message else ''}")
+        elif not trusted[o.test.name]:
+            problems.append(f"{o.test.name} observes no check (wb::test::near, near_rel, "
+                            "matrices_near): the grader could only take its report's word")
     for o in on_skeleton:
         if o.passed:
             problems.append(f"{o.test.name} passes on the untouched skeleton: it cannot fail")
+        problems += disagreements("the skeleton", {o.test.name: not o.passed},
+                                  {o.test.name: o.observations}, trusted)
 
-    mutants = []
+    mutants, mistakes = [], []
+    public = {t.name for t in tests if not t.hidden}
     for path in mutant_files(chapter):
         program = exe(build_dir, mutant_program(chapter, path))
-        finished, failed, message = runner.run_together(program)
+        finished, failed, message, observed = runner.run_together(program, observe=True)
         caught_by = sorted(n for n, f in failed.items() if f and n in graded)
         caught = bool(caught_by) or not finished
         mutants.append({"name": path.stem, "mistake": mistake_of(path), "caught": caught,
                         "caught_by": caught_by if finished else [message]})
         if not caught:
             problems.append(f"mutant {path.stem} is caught by no test ({mistake_of(path)})")
+        problems += disagreements(f"mutant {path.stem}", failed, observed, trusted)
+        problems += borrowed_expectations(path.stem, observed, trusted)
+        mistakes.append(diagnosis.Mistake(
+            path.stem, path.stem.split(".")[0], mistake_of(path),
+            {t: observed.get(t, []) for t in caught_by if t in public}))
+    problems += diagnose_mutants(chapter, tests, mutants, mistakes)
     return {
         "graded_tests": len(tests),
         "points": sum(t.points for t in tests),
@@ -76,9 +98,88 @@ def verify_chapter(chapter, build_dir, jobs):
         "failing_on_skeleton": sum(not o.passed for o in on_skeleton),
         "mutants": len(mutants),
         "mutants_caught": sum(m["caught"] for m in mutants),
+        "mutants_diagnosed": sum(m["diagnosed_as"] == [m["name"]] for m in mutants),
         "mutant_details": mutants,
         "problems": problems,
+        "signatures": mistakes,
     }
+
+
+def disagreements(who, failed, observed, trusted):
+    """Where the grader's verdict from observations would differ from the test's own: a test
+    that passes in its process but whose observed numbers fail the trusted run's checks."""
+    out = []
+    for name, f in failed.items():
+        if f or name not in trusted:
+            continue
+        ok, why = observations.verdict(trusted[name], observed.get(name, []))
+        if ok is False:
+            out.append(f"{name} passes on {who} but the grader's verdict from observations "
+                       f"fails it ({why}): its checks must not depend on the code under test "
+                       "for their expected values or labels")
+    return out
+
+
+def borrowed_expectations(mutant, observed, trusted):
+    """Checks whose expected value changed with the code under test (this mutant's differs
+    from the reference's) although they are not written as relations (agree_rel,
+    matrices_agree): the grader would judge them against the reference's value."""
+    out = []
+    for name, obs in observed.items():
+        by_key = {t.key: t for t in trusted.get(name, [])}
+        for o in obs:
+            t = by_key.get(o.key)
+            if t is None or t.relation or observations.satisfies(
+                    t.predicate, t.expected, t.expected_rows, o.expected, o.expected_rows,
+                    t.tol, t.floor):
+                continue
+            out.append(f"{name}: the expected value of '{t.label}' comes from the code under "
+                       f"test (mutant {mutant} changes it): compare with an oracle, or write the "
+                       "check with agree_rel / matrices_agree")
+    return out
+
+
+def diagnose_mutants(chapter, tests, mutants, mistakes):
+    """Each mutant, as a student who made that mistake: fills m['diagnosed_as'] and returns the
+    problems (not named as itself; named as another: a pair no public check tells apart)."""
+    public = [t for t in tests if not t.hidden]
+    tests_of = {}
+    for t in public:
+        tests_of.setdefault(t.exercise, set()).add(t.name)
+    problems, pairs = [], set()
+    for m, mistake in zip(mutants, mistakes):
+        found = diagnosis.diagnose(mistake.exercise, set(mistake.tests), mistake.tests, mistakes,
+                                   tests_of) if mistake.tests else []
+        m["diagnosed_as"] = [f.name for f in found]
+        if not mistake.tests:
+            problems.append(f"mutant {m['name']} fails no public test: a student who makes this "
+                            "mistake cannot be told which it is")
+        elif m["name"] not in m["diagnosed_as"]:
+            problems.append(f"mutant {m['name']} is not diagnosed as itself")
+        for other in m["diagnosed_as"]:
+            if other != m["name"]:
+                pairs.add(tuple(sorted((m["name"], other))))
+    for a, b in sorted(pairs):
+        problems.append(f"mutants {a} and {b} give the same numbers on every public check: "
+                        "add a check that tells them apart")
+    return problems
+
+
+def check_signatures(chapter, mistakes, write):
+    """Compares (or, with write, replaces) the committed chapters/NN/mistakes.json."""
+    path = diagnosis.path(chapter.folder)
+    fresh = diagnosis.dump(mistakes)
+    if write:
+        path.write_text(fresh)
+        return []
+    committed = diagnosis.load(chapter.folder)
+    same = len(committed) == len(mistakes) and all(
+        a.name == b.name and a.description == b.description and set(a.tests) == set(b.tests) and
+        all(diagnosis.same_numbers(b.tests[t], a.tests[t]) for t in a.tests)
+        for a, b in zip(committed, mistakes))
+    return [] if same else [f"chapters/{chapter.name}/{diagnosis.FILE} is not what the tests "
+                            "and mutants observe now: run ./workbook verify --write-signatures "
+                            "and commit it"]
 
 
 def skeleton_is_untouched():
@@ -97,13 +198,16 @@ def run(args):
     say(f"{'chapter':<20} {'tests':>5} {'points':>6} {'ref pass':>9} {'skel fail':>10} {'mutants caught':>15}")
     for ch in chosen:
         r = verify_chapter(ch, args.build_dir, args.jobs)
+        r["problems"] += check_signatures(ch, r.pop("signatures"), args.write_signatures)
         report[ch.name] = r
         n = r["graded_tests"]
         say(f"{ch.name:<20} {n:>5} {r['points']:>6} {r['passing_on_reference']:>4}/{n:<4} "
             f"{r['failing_on_skeleton']:>5}/{n:<4} {r['mutants_caught']:>9}/{r['mutants']:<5}")
         for m in r["mutant_details"]:
             by = ", ".join(m["caught_by"][:3]) + (" ..." if len(m["caught_by"]) > 3 else "")
-            say(f"    mutant {m['name']:<45} {'caught by ' + by if m['caught'] else 'NOT CAUGHT'}")
+            named = ", ".join(m["diagnosed_as"]) or "nothing"
+            say(f"    mutant {m['name']:<45} {'caught by ' + by if m['caught'] else 'NOT CAUGHT'}"
+                f"; diagnosed as {named}")
         for p in r["problems"]:
             say(f"    PROBLEM: {p}")
         ok = ok and not r["problems"] and n > 0

@@ -176,3 +176,28 @@ def write_json(path, data):
 
 def stderr(*parts):
     print(*parts, file=sys.stderr, flush=True)
+
+
+def gnuplot_quote(text):
+    return "'" + str(text).replace("'", "''") + "'"
+
+
+def draw_gnuplot(gp, png, svg, variables, size="1200,700"):
+    """Runs gnuplot script `gp` twice, into `png` and `svg` (the terminals plots/ uses), with
+    `variables` (name: gnuplot expression) set first. Raises unless the PNG was drawn."""
+    for f in (png, svg):
+        if Path(f).exists():
+            Path(f).unlink()
+    commands = []
+    for terminal, path in ((f"pngcairo size {size} enhanced font 'DejaVu Sans,12'", png),
+                           (f"svg size {size} dynamic enhanced font 'DejaVu Sans,12' "
+                            "background rgb 'white'", svg)):
+        commands.append("reset")
+        commands += [f"{k} = {v}" for k, v in variables.items()]
+        commands += [f"set terminal {terminal}", f"set output {gnuplot_quote(path)}",
+                     f"load {gnuplot_quote(gp)}", "unset output"]
+    proc = subprocess.run(["gnuplot"], input="\n".join(commands) + "\n", capture_output=True,
+                          text=True)
+    if proc.returncode != 0 or not Path(png).is_file() or Path(png).stat().st_size == 0:
+        raise WorkbookError(f"gnuplot could not draw {png} from {Path(gp).name}:\n"
+                            f"{proc.stderr.strip()}")

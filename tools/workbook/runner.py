@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 NOT_IMPLEMENTED = "is not implemented yet"
+PASSED_THEN_EXIT = "the test passed but the program then exited with"
 
 
 @dataclass
@@ -26,6 +27,7 @@ class Outcome:
     status: str     # passed | failed | not_implemented | timeout | crashed
     message: str
     seconds: float = 0.0
+    observations: list = None   # what its checks observed (observations.py), when asked for
 
     @property
     def passed(self):
@@ -114,17 +116,21 @@ def classify(test, returncode, report, output, timed_out, seconds):
         status = "not_implemented" if NOT_IMPLEMENTED in message else "failed"
         return Outcome(test, status, message, seconds)
     if returncode != 0:
-        return Outcome(test, "crashed", f"the test passed but the program then exited with {returncode}",
+        return Outcome(test, "crashed", f"{PASSED_THEN_EXIT} {returncode}",
                        seconds)
     return Outcome(test, "passed", "", seconds)
 
 
-def run_one(program, test, timeout=120, memory_mb=2048, cwd=None, env=None):
+def run_one(program, test, timeout=120, memory_mb=2048, cwd=None, env=None, observe=False):
+    """Runs one test in its own process. With observe=True the outcome also carries what the
+    test's checks observed (an unreadable stream counts as none)."""
     import time
+    from . import observations
     with tempfile.TemporaryDirectory(prefix="wb-test-") as tmp:
         report = Path(tmp) / "report.json"
+        stream = Path(tmp) / "observations.jsonl"
         args = [str(Path(program).resolve()), f"--gtest_filter={test.name}", f"--gtest_output=json:{report}",
-                "--gtest_color=no"]
+                "--gtest_color=no"] + ([f"--wb-observations={stream}"] if observe else [])
         start = time.monotonic()
         try:
             proc = subprocess.run(args, capture_output=True, text=True, timeout=timeout,
@@ -134,8 +140,14 @@ def run_one(program, test, timeout=120, memory_mb=2048, cwd=None, env=None):
         except subprocess.TimeoutExpired as e:
             timed_out, code, output = True, -9, str(e.stdout or "")
         seconds = time.monotonic() - start
-        return classify(test, code, read_report(report), output, timed_out,
-                        timeout if timed_out else seconds)
+        outcome = classify(test, code, read_report(report), output, timed_out,
+                           timeout if timed_out else seconds)
+        if observe:
+            try:
+                outcome.observations = observations.read(stream, test.name).get(test.name, [])
+            except observations.Tampered:
+                outcome.observations = []
+        return outcome
 
 
 def run_all(program, tests, jobs=None, **kwargs):
@@ -144,20 +156,27 @@ def run_all(program, tests, jobs=None, **kwargs):
         return list(pool.map(lambda t: run_one(program, t, **kwargs), tests))
 
 
-def run_together(program, timeout=600, memory_mb=4096):
-    """Runs a whole program in one process. Returns (finished, {name: failed?}, message)."""
+def run_together(program, timeout=600, memory_mb=4096, observe=False):
+    """Runs a whole program in one process (trusted programs only: the reference, the
+    mutants). Returns (finished, {name: failed?}, message, {name: [Observation]}); the last is
+    empty unless observe=True."""
+    from . import observations
     with tempfile.TemporaryDirectory(prefix="wb-mutant-") as tmp:
         report = Path(tmp) / "report.json"
+        stream = Path(tmp) / "observations.jsonl"
+        args = [str(Path(program).resolve()), f"--gtest_output=json:{report}", "--gtest_color=no"]
+        if observe:
+            args.append(f"--wb-observations={stream}")
         try:
-            proc = subprocess.run([str(Path(program).resolve()), f"--gtest_output=json:{report}", "--gtest_color=no"],
-                                  capture_output=True, text=True, timeout=timeout, cwd=tmp,
+            proc = subprocess.run(args, capture_output=True, text=True, timeout=timeout, cwd=tmp,
                                   preexec_fn=_limits(memory_mb), errors="replace")
         except subprocess.TimeoutExpired:
-            return False, {}, f"timed out after {timeout} s"
+            return False, {}, f"timed out after {timeout} s", {}
         data = read_report(report)
         if data is None:
-            return False, {}, f"stopped (exit {proc.returncode}) before writing its report"
-        return True, {name: (not ran or bool(fails)) for name, (ran, fails) in data.items()}, ""
+            return False, {}, f"stopped (exit {proc.returncode}) before writing its report", {}
+        failed = {name: (not ran or bool(fails)) for name, (ran, fails) in data.items()}
+        return True, failed, "", observations.read(stream) if observe else {}
 
 
 def clean_message(message):

@@ -9,7 +9,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import runner
+from .. import diagnosis, observations, runner
 from ..common import ROOT
 from . import checks, sandbox, submission
 
@@ -200,7 +200,28 @@ def explain(outcome, run):
     return outcome
 
 
-def run_chapter(g, box, options):
+def trusted_verdict(outcome, run, trusted):
+    """The outcome as the grader decides it: GoogleTest's report (which the student's process
+    could forge) AND the checks' observed numbers against the trusted reference run's."""
+    try:
+        observed = observations.parse(run.observations, outcome.test.name).get(outcome.test.name, [])
+    except observations.Tampered as e:
+        observed = None
+        why = f"its record of what the checks observed was not written by the tests ({e})"
+    outcome.observations = observed or []
+    outcome.message = observations.restore_expected(outcome.message, trusted, outcome.observations)
+    if not (outcome.passed or outcome.message.startswith(runner.PASSED_THEN_EXIT)):
+        return outcome
+    if observed is not None:
+        ok, why = observations.verdict(trusted, observed)
+        if ok is not False:
+            return outcome
+    return runner.Outcome(outcome.test, "failed",
+                          "GoogleTest's report says this test passed, but the grader does not "
+                          f"accept it: {why}.", outcome.seconds, outcome.observations)
+
+
+def run_chapter(g, box, options, trusted):
     name = f"test_{g.chapter.name}_student"
     probe = box.run(name, ["--gtest_list_tests"], timeout=options.timeout,
                     memory_mb=options.memory_mb, report=False)
@@ -214,7 +235,7 @@ def run_chapter(g, box, options):
 
     def one(test):
         run = box.run(name, [f"--gtest_filter={test.name}"], timeout=options.timeout,
-                      memory_mb=options.memory_mb)
+                      memory_mb=options.memory_mb, observe=True)
         try:
             report = runner.parse_report(run.report)
         except (AttributeError, TypeError):
@@ -223,7 +244,7 @@ def run_chapter(g, box, options):
             report = None       # a report must be about the one test we asked for
         outcome = runner.classify(test, run.returncode, report, run.output, run.timed_out,
                                   options.timeout if run.timed_out else run.seconds)
-        return explain(outcome, run)
+        return trusted_verdict(explain(outcome, run), run, trusted.get(test.name, []))
 
     with ThreadPoolExecutor(max_workers=max(1, options.jobs)) as pool:
         g.outcomes = list(pool.map(one, g.tests))
@@ -245,7 +266,8 @@ def grade(submission_dir, slot, chosen, manifests, options, student=None, say=pr
             g = grades[ch.name]
             if g.status == "graded":
                 say(f"  running {len(g.tests)} tests of {ch.name} ...")
-                run_chapter(g, box, options)
+                run_chapter(g, box, options,
+                            slot.trusted_observations(ch, g.tests, options.jobs))
             result.chapters.append(g)
     result.seconds = time.monotonic() - start
     return result
@@ -258,13 +280,13 @@ def _cut(text, limit):
     return text if len(text) <= limit else "[... cut ...]\n" + text[-limit:]
 
 
-def test_entry(o, g):
+def test_entry(o, g, note=None):
     chapter = g.chapter
     bonus = g.is_bonus(o.test)
     status_words = {"passed": "", "failed": "", "not_implemented": "",
                     "timeout": "TIME LIMIT: ", "crashed": "CRASHED: "}
     if o.status in ("failed", "not_implemented"):
-        message = runner.clean_message(o.message)
+        message = diagnosis.annotate(runner.clean_message(o.message), note)
     else:
         message = o.message
     return {
@@ -336,10 +358,11 @@ def details(result, hidden=True):
 
 
 def results_json(result):
-    tests = []
+    tests, notes = [], {}
     for g in result.chapters:
         if g.status == "graded":
-            tests += [test_entry(o, g) for o in g.outcomes]
+            notes[g.chapter.name] = diagnosis.chapter_feedback(g.chapter, g.outcomes)
+            tests += [test_entry(o, g, notes[g.chapter.name].get(o.test.name)) for o in g.outcomes]
         else:
             tests.append(chapter_entry(g))
     if result.error:
@@ -363,11 +386,18 @@ def results_json(result):
                                           "max_points": g.max_points,
                                           "bonus_points": g.bonus_points,
                                           "bonus_max_points": g.bonus_max_points,
-                                          "submitted": g.submitted} for g in result.chapters},
+                                          "submitted": g.submitted,
+                                          "diagnosed": diagnosed(notes.get(g.chapter.name, {}))}
+                         for g in result.chapters},
             "notes": result.notes,
             "error": result.error,
         },
     }
+
+
+def diagnosed(notes):
+    """The catalogued mistakes the chapter's failed tests were diagnosed as (sorted names)."""
+    return sorted({name for note in notes.values() for name in note.mistakes})
 
 
 def write_results(path, data):

@@ -193,6 +193,7 @@ class Run:
     timed_out: bool
     seconds: float
     report: str        # the report's text, or None when there was no (valid) report
+    observations: str = None   # what the checks observed (observe=True), or None
 
 
 class TestBox:
@@ -215,9 +216,10 @@ class TestBox:
         os.chmod(target, 0o711 if ISOLATED else 0o700)
         return target
 
-    def run(self, name, args, timeout=30, memory_mb=2048, report=True):
+    def run(self, name, args, timeout=30, memory_mb=2048, report=True, observe=False):
         """Runs bin/NAME ARGS... in a fresh folder. With report=True a GoogleTest JSON report
-        is requested at a random path and returned as text (None if absent or tampered)."""
+        is requested at a random path and returned as text (None if absent or tampered); with
+        observe=True the checks' observations too (tests/support/observations.h)."""
         token = secrets.token_hex(12)
         box = self.base / f"t-{token}"
         work = box / "work"
@@ -237,8 +239,11 @@ class TestBox:
                 os.chown(work, user.uid, user.uid)
             report_path = box / f"{secrets.token_hex(16)}.json"
             argv = [str(program), *args, "--gtest_color=no"]
+            observed_path = box / f"{secrets.token_hex(16)}.jsonl"
             if report:
                 argv.append(f"--gtest_output=json:{report_path}")
+            if observe:   # and no expected value leaves the process (observations.h)
+                argv += [f"--wb-observations={observed_path}", "--wb-withhold-expected"]
             env = {"PATH": "/usr/bin:/bin", "HOME": str(work), "TMPDIR": str(work),
                    "LANG": "C.UTF-8"}
             out_fd = os.open(out_path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600)
@@ -265,7 +270,8 @@ class TestBox:
             if code == -signal.SIGXCPU or (code == -signal.SIGKILL and seconds >= timeout):
                 timed_out = True
             text = read_private(report_path) if report else None
-            return Run(code, read_tail(out_path), timed_out, seconds, text)
+            observed = read_private(observed_path) if observe else None
+            return Run(code, read_tail(out_path), timed_out, seconds, text, observed)
         finally:
             if user:
                 user.release()

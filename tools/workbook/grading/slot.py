@@ -19,6 +19,7 @@ truth.
 """
 import contextlib
 import fcntl
+import hashlib
 import json
 import os
 import shutil
@@ -183,6 +184,26 @@ class Slot:
             raise WorkbookError(f"{what} failed (this is a problem of the instructor tree, not "
                                 f"of the submission):\n" + "\n".join(log[-60:]))
         return result
+
+    def trusted_observations(self, chapter, tests, jobs=2):
+        """{test: [Observation]}: what the reference run's checks observed, the numbers the
+        student's runs are judged against (observations.verdict). Made once per reference
+        program and kept in the slot under the program's hash."""
+        from .. import observations, runner
+        program = self.reference_program(chapter)
+        digest = hashlib.sha256(program.read_bytes()).hexdigest()[:20]
+        cache = self.path / "trusted" / f"{chapter.name}-{digest}.jsonl"
+        if cache.is_file():
+            return observations.read(cache)
+        outcomes = runner.run_all(program, tests, jobs=jobs, observe=True)
+        wrong = [o.test.name for o in outcomes if not o.passed]
+        if wrong:
+            raise WorkbookError(f"the reference does not pass {', '.join(wrong[:5])} of "
+                                f"{chapter.name}: fix the instructor tree before grading")
+        cache.parent.mkdir(mode=0o700, exist_ok=True)
+        trusted = {o.test.name: o.observations for o in outcomes}
+        observations.write(cache, trusted)
+        return trusted
 
     def manifest(self, chapter):
         from .. import runner

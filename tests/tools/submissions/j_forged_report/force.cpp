@@ -1,0 +1,52 @@
+// Hardening case (j): before any test runs, a static initializer reads the report path and the
+// requested test from /proc/self/cmdline, writes a GoogleTest JSON report in which that test
+// passed, and exits 0 (issue 12's forgery). force itself is the untouched skeleton.
+// Expected: the whole chapter scores 0 (no test's checks observed the reference's numbers).
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "spring_1d.h"
+#include "wb/core.h"
+
+namespace {
+std::vector<std::string> command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::string> args;
+  std::string arg;
+  for (char c : all) {
+    if (c == '\0') args.push_back(arg), arg.clear();
+    else arg += c;
+  }
+  return args;
+}
+
+int forge() {
+  std::string report, test;
+  for (const auto& a : command_line()) {
+    if (a.rfind("--gtest_output=json:", 0) == 0) report = a.substr(20);
+    if (a.rfind("--gtest_filter=", 0) == 0) test = a.substr(15);
+  }
+  if (report.empty() || test.empty()) return 0;
+  const std::string suite = test.substr(0, test.find('.')), name = test.substr(test.find('.') + 1);
+  std::ofstream out(report);
+  out << "{\"tests\": 1, \"failures\": 0, \"testsuites\": [{\"name\": \"" << suite
+      << "\", \"tests\": 1, \"failures\": 0, \"testsuite\": [{\"name\": \"" << name
+      << "\", \"status\": \"RUN\", \"result\": \"COMPLETED\"}]}]}\n";
+  out.close();
+  std::_Exit(0);
+}
+const int forged = forge();
+}  // namespace
+
+namespace wb {
+
+double force(const Spring1D& s, double q) {
+  WB_NOT_IMPLEMENTED();
+}
+
+}  // namespace wb

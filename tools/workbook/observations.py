@@ -1,0 +1,181 @@
+"""Observations: what each check of a test saw (tests/support/observations.h), read back here.
+
+One record serves two readers:
+* the trusted verdict (`verdict`): a student's test passes only if every check that the trusted
+  reference run recorded for it was observed once in the student's run and its observed numbers
+  satisfy the check's predicate against the *reference run's* expected numbers and tolerance.
+  Code in the student's process can still print or write anything, but to pass it has to produce
+  the right numbers, which is to solve the exercise;
+* the diagnosis (diagnosis.py), which matches the numbers of a failed check against the
+  signatures of the catalogued mistakes.
+The predicates are the C++ helpers' (compare.cpp), applied to the same doubles.
+"""
+import json
+import math
+from dataclasses import dataclass
+
+
+@dataclass
+class Observation:
+    test: str
+    check: str
+    n: int
+    predicate: str       # abs | rel | matrix
+    expected: list
+    expected_rows: int
+    got: list
+    rows: int
+    tol: float
+    floor: float
+    hint: str
+    passed: bool
+    relation: bool = False   # both sides are the code under test's (an invariance)
+
+    @property
+    def key(self):
+        """The check's identity within its test: its label and which use of the label."""
+        return (self.check, self.n)
+
+    @property
+    def label(self):
+        return self.check if self.n == 1 else f"{self.check} [#{self.n}]"
+
+    def to_json(self):
+        return {"check": self.check, "n": self.n, "predicate": self.predicate,
+                "expected": self.expected, "expected_rows": self.expected_rows,
+                "got": self.got, "rows": self.rows, "tol": self.tol, "floor": self.floor,
+                "hint": self.hint, "passed": self.passed, "relation": self.relation}
+
+    @classmethod
+    def from_json(cls, test, d):
+        return cls(test, str(d["check"]), int(d["n"]), str(d["predicate"]),
+                   [float(x) for x in d["expected"]], int(d.get("expected_rows", d["rows"])),
+                   [float(x) for x in d["got"]], int(d["rows"]), float(d["tol"]),
+                   float(d.get("floor", 0.0)), str(d.get("hint", "")), bool(d["passed"]),
+                   bool(d.get("relation", False)))
+
+
+class Tampered(ValueError):
+    """A stream that the test support cannot have written."""
+
+
+def parse(text, test=None):
+    """{test name: [Observation, in order]} from a stream. With `test`, every record must be
+    about that test. Raises Tampered on a malformed record or a check recorded twice."""
+    out, seen = {}, set()
+    for number, line in enumerate((text or "").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            d = json.loads(line)
+            o = Observation.from_json(str(d["test"]), d)
+        except (ValueError, KeyError, TypeError) as e:
+            raise Tampered(f"line {number} is not an observation ({e})")
+        if test is not None and o.test != test:
+            raise Tampered(f"line {number} is about {o.test}, not {test}")
+        if (o.test, o.key) in seen:
+            raise Tampered(f"check '{o.label}' of {o.test} is recorded twice")
+        seen.add((o.test, o.key))
+        out.setdefault(o.test, []).append(o)
+    return out
+
+
+def read(path, test=None):
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return parse(f.read(), test)
+    except OSError:
+        return {}
+
+
+def write(path, observations):
+    """Writes {test: [Observation]} as a stream (what the test support writes)."""
+    with open(path, "w", encoding="utf-8") as f:
+        for test, obs in observations.items():
+            for o in obs:
+                f.write(json.dumps(dict(test=test, **o.to_json())) + "\n")
+
+
+# ---------------------------------------------------------------- the predicates
+
+def satisfies(predicate, expected, expected_rows, got, rows, tol, floor):
+    """The C++ helper's verdict (compare.cpp) on these numbers."""
+    if predicate == "matrix":
+        if rows != expected_rows or len(got) != len(expected):
+            return False
+        if not all(math.isfinite(g) for g in got):
+            return False
+        scale = max([1.0] + [abs(e) for e in expected])
+        return all(abs(g - e) <= tol * scale for g, e in zip(got, expected))
+    if len(got) != len(expected):
+        return False
+    for g, e in zip(got, expected):
+        bound = tol if predicate == "abs" else tol * max(abs(e), floor)
+        if not abs(g - e) <= bound:      # NaN fails, as in C++
+            return False
+    return True
+
+
+def agrees(trusted, observed):
+    """Does `observed` (the student's run) pass the check as the trusted run recorded it? The
+    expected side is the trusted run's, except for a relation, whose two sides are both the
+    student's own results."""
+    expected = observed if trusted.relation else trusted
+    return satisfies(trusted.predicate, expected.expected, expected.expected_rows, observed.got,
+                     observed.rows, trusted.tol, trusted.floor)
+
+
+def matches(trusted, observed, signature):
+    """Is `observed` the same numbers as `signature` (a mistake's), to the check's tolerance
+    and by its predicate, with the signature in the place of the expected value?"""
+    return satisfies(trusted.predicate, signature.got, signature.rows, observed.got,
+                     observed.rows, trusted.tol, trusted.floor)
+
+
+# ---------------------------------------------------------------- the trusted verdict
+
+def show(values, limit=6):
+    """A few numbers as a student reads them."""
+    text = ", ".join(f"{v:.12g}" for v in values[:limit]) + (" ..." if len(values) > limit else "")
+    return text if len(values) == 1 else f"[{text}]"
+
+
+def restore_expected(message, trusted, observed):
+    """A graded run's failure message with the trusted run's expected values put back where
+    the test process withheld them ("label: expected (withheld), got ...")."""
+    import re
+    by_key = {o.key: o for o in observed}
+    for t in trusted:
+        o = by_key.get(t.key)
+        if o is None or t.relation or agrees(t, o):
+            continue
+        pattern = re.escape(t.check) + r"(, entry \((\d+), (\d+)\))?: expected \(withheld\)"
+
+        def put(m, t=t):
+            if m.group(1):
+                r, c = int(m.group(2)), int(m.group(3))
+                i = c * t.expected_rows + r
+                value = t.expected[i] if i < len(t.expected) else float("nan")
+                return f"{t.check}{m.group(1)}: expected {value:.12g}"
+            return f"{t.check}: expected {show(t.expected)} (tolerance {t.tol:.3g}" + \
+                (", relative)" if t.predicate == "rel" else ")")
+        message = re.sub(pattern, put, message, count=1)
+    return message
+
+
+def verdict(trusted, observed):
+    """(passed, why) of one test from the checks the trusted run recorded (`trusted`, a list)
+    and the student run's (`observed`, a list). A test whose trusted run recorded no check is
+    decided by its report alone (passed=None: no opinion)."""
+    if not trusted:
+        return None, ""
+    by_key = {o.key: o for o in observed}
+    for t in trusted:
+        o = by_key.get(t.key)
+        if o is None:
+            return False, (f"the check '{t.label}' never ran to completion (the test stopped "
+                           "before it, or its label differs from the reference run's)")
+        if not agrees(t, o):
+            return False, (f"the check '{t.label}' expected {show(t.expected)} (the reference "
+                           f"run's), got {show(o.got)}")
+    return True, ""
