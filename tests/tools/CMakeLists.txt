@@ -58,6 +58,7 @@ wb_grader_test(zero ARGS zero --cache ${grader_cache} --out ${grader_out}/zero
 wb_grader_test(gradescope ARGS gradescope --cache ${grader_cache} --out ${grader_out}/gradescope
                TIMEOUT 900 REQUIRES grader_cache)
 wb_grader_test(release ARGS release --out ${grader_out}/release TIMEOUT 1800 SETUP grader_handout)
+wb_grader_test(hint_leaks ARGS hint_leaks --out ${grader_out}/hint_leaks TIMEOUT 300)
 wb_grader_test(student_commands ARGS student --out ${grader_out}/student TIMEOUT 600
                REQUIRES grader_handout)
 

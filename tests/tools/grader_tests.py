@@ -11,6 +11,7 @@ checks the outcome; it prints one line per check and exits non-zero on any failu
     zero       --cache C --out D    the untouched skeleton: 0 (skipped, and built for chapter 1)
     gradescope --cache C --out D    the Gradescope zip, run_autograder run by hand
     release    --out D              the student handout: no leak, builds, check/status run
+    hint_leaks --out D              a reference line planted in a hint, at any level, is a leak
     student    --out D              hint and watch, in that handout
 """
 import argparse
@@ -355,6 +356,38 @@ def cmd_release(args):
     return finish()
 
 
+def cmd_hint_leaks(args):
+    """The shipped hints hold no reference line; one planted in a hint is reported, at the
+    first and at the last hint level, with the exercise and the line, and fails release."""
+    from workbook import cmd_release
+    out = fresh(args.out)
+    handout = out / "handout"
+    chosen = graded_chapters()
+    proc = wb("release", handout, "--no-build-check", "--chapters", *numbers(chosen))
+    check(proc.returncode == 0 and "reference line in a hint" in proc.stdout,
+          "the handout's hints hold no line of the reference (release passes its leak check)")
+    chapter = chosen[0]
+    solution = sorted((ROOT / "solutions" / chapter.name).glob("*.cpp"))[0]
+    lines = [l.strip() for l in cmd_release.strip_comments(solution.read_text()).splitlines()
+             if len(cmd_release.squeeze(l)) >= cmd_release.MIN_REFERENCE_LINE
+             and not l.strip().startswith("#")]
+    check(bool(lines), f"{solution.name} has a code line to plant")
+    path = handout / "chapters" / chapter.name / "exercises.json"
+    data = json.loads(path.read_text())
+    first, last = data["exercises"][0], data["exercises"][-1]
+    planted = lines[-1]
+    first["hints"][0] += " For instance:   " + "  ".join(planted.split())  # other spacing
+    last["hints"][-1] += " " + planted
+    path.write_text(json.dumps(data, indent=2) + "\n")
+    problems, _ = cmd_release.leak_check(handout)
+    for level, e in ((1, first), (len(last["hints"]), last)):
+        found = [p for p in problems if f"hint {level} of {e['name']}" in p and planted in p]
+        check(len(found) == 1, f"a reference line planted in hint {level} of {e['name']} is "
+                               f"reported as a leak: {found[:1]}")
+    check(len(problems) == 2, f"nothing else is reported ({len(problems)} problem(s))")
+    return finish()
+
+
 def cmd_student(args):
     """hint and watch, in the handout the release test built (a ctest fixture)."""
     handout = Path(args.out).parent / "release" / "partial"
@@ -413,7 +446,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", choices=["prepare", "hardening", "case", "full", "zero",
-                                       "gradescope", "release", "student"])
+                                       "gradescope", "release", "hint_leaks", "student"])
     p.add_argument("name", nargs="?")
     p.add_argument("--cache")
     p.add_argument("--out")

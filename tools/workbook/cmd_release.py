@@ -7,9 +7,10 @@ out solutions/, tests/hidden/, tests/mutants/, the tests of the given code and o
 the grader and the instructor's subcommands, bench/, demo/, .git and build folders.
 
 It then checks itself: no reference function body and no copy of a reference, hidden-test
-or mutant file appears anywhere in DIR (hints in exercises.json are deliberate and only
-listed), and, in DIR, `./workbook status` and `./workbook check` build and run with every
-test failing as "not implemented" and nothing crashing."""
+or mutant file appears anywhere in DIR, no hint in exercises.json (at any hint level) holds a
+line of the reference or a reference function body (a hint points at the equation, the
+quantity, the trap: never at the code), and, in DIR, `./workbook status` and `./workbook check`
+build and run with every test failing as "not implemented" and nothing crashing."""
 import hashlib
 import json
 import os
@@ -163,6 +164,49 @@ def function_bodies(source):
     return bodies
 
 
+# A reference line shorter than this (whitespace removed) is too generic to be a leak: "}",
+# "return M;", "namespace wb {".
+MIN_REFERENCE_LINE = 12
+
+
+def reference_lines(root=ROOT):
+    """{line without whitespace: (file, line as written)} for every code line of the reference
+    (comments and preprocessor lines left out) of at least MIN_REFERENCE_LINE characters."""
+    lines = {}
+    for p in sorted((root / "solutions").rglob("*.cpp")):
+        for line in strip_comments(p.read_text()).splitlines():
+            code = line.strip()
+            flat = squeeze(code)
+            if not code.startswith("#") and len(flat) >= MIN_REFERENCE_LINE:
+                lines.setdefault(flat, (p.relative_to(root), code))
+    return lines
+
+
+def hint_leaks(out, lines, bodies):
+    """Problems for every hint, at every level, of the handout's exercises.json files that holds
+    a reference line or a reference function body (whitespace ignored)."""
+    problems = []
+    for path in sorted(out.glob("chapters/*/exercises.json")):
+        rel = path.relative_to(out)
+        try:
+            exercises = json.loads(path.read_text()).get("exercises", [])
+        except ValueError as e:
+            problems.append(f"{rel} is not valid JSON ({e})")
+            continue
+        for e in exercises:
+            for level, hint in enumerate(e.get("hints", []), 1):
+                flat = squeeze(hint)
+                where = f"{rel}: hint {level} of {e.get('name', '?')}"
+                for line, (origin, code) in lines.items():
+                    if line in flat:
+                        problems.append(f"{where} contains the reference line `{code}` ({origin})")
+                for body, origin in bodies.items():
+                    if body in flat and body not in lines:
+                        problems.append(f"{where} contains the body of a reference function "
+                                        f"({origin})")
+    return problems
+
+
 def leak_check(out):
     """([problems], [notes]) for the handout in `out`."""
     problems, notes = [], []
@@ -195,15 +239,15 @@ def leak_check(out):
         except UnicodeDecodeError:
             continue
         flat = squeeze(strip_comments(text) if path.suffix in (".cpp", ".h") else text)
-        for body, origin in bodies.items():
-            if body in flat:
-                where = f"{rel} contains the body of a reference function ({origin})"
-                (notes if path.name == "exercises.json" else problems).append(
-                    where + (" in a hint: deliberate?" if path.name == "exercises.json" else ""))
+        if path.name != "exercises.json":  # its hints are checked line by line below
+            for body, origin in bodies.items():
+                if body in flat:
+                    problems.append(f"{rel} contains the body of a reference function ({origin})")
         words = set(re.findall(r"\w+(?:\.\w+)?", text))
         for name in sorted(hidden_names & words):
             if len(name) > 12:
                 problems.append(f"{rel} names the hidden test {name}")
+    problems += hint_leaks(out, reference_lines(), bodies)
     return problems, notes
 
 
@@ -275,7 +319,7 @@ def run(args):
             say(f"  PROBLEM: {p}")
         raise WorkbookError(f"the handout in {out} is not fit to hand out ({len(problems)} "
                             "problem(s) above); fix them before sharing it")
-    say("checked: no reference body, hidden test or mutant in it"
+    say("checked: no reference body, hidden test or mutant in it, no reference line in a hint"
         + ("" if args.no_build_check else "; it builds, and status and check run in it "
            "(every test 'not implemented', nothing crashed)"))
     return 0
