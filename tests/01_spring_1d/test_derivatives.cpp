@@ -3,10 +3,12 @@
 #include "compare.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "spring_1d.h"
 
 using wb::test::central_difference;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 // Independent of the student's V: the potential written in the test itself.
@@ -26,6 +28,8 @@ WB_TEST(Force, IsMinusTheDerivativeOfThePotential, 2, "force") {
 
 WB_TEST(Force, PullsTowardsRest, 1, "force") {
   const wb::Spring1D s(1.0, 2.0);
+  EXPECT_TRUE(same_answer_twice("f(q = 1.5) with k = 2, called twice", wb::force(s, 1.5),
+                                wb::force(s, 1.5)));
   EXPECT_LT(wb::force(s, 1.5), 0.0) << "a stretched spring (q = 1.5 > 0) must pull back (f < 0)";
   EXPECT_GT(wb::force(s, -1.5), 0.0) << "a compressed spring (q = -1.5) must push out (f > 0)";
   EXPECT_TRUE(near_rel("f(q = 0)", 0.0, wb::force(s, 0.0), 1e-15, 1e-12,
@@ -35,6 +39,12 @@ WB_TEST(Force, PullsTowardsRest, 1, "force") {
 WB_TEST(Stiffness, IsTheDerivativeOfTheForce, 2, "stiffness") {
   const double k = 4.5;
   const wb::Spring1D s(1.5, k);
+  EXPECT_TRUE(same_answer_twice("K(q = 2) with k = 4.5, called twice", wb::stiffness(s, 2.0),
+                                wb::stiffness(s, 2.0)));
+  EXPECT_TRUE(near_rel("K(q = 2) against K(q = -1) with k = 4.5 (the same at every q)",
+                       wb::stiffness(s, -1.0), wb::stiffness(s, 2.0), 1e-12, 1e-6,
+                       "Hooke's force is linear, so its derivative K is one constant: a K that "
+                       "changes with q (sign and all) is the force -k q itself, not its slope"));
   for (double q : {-1.0, 0.0, 2.0}) {
     const double dfdq = central_difference([&](double x) { return -k * x; }, q);
     EXPECT_TRUE(near_rel("K(q = " + wb::test::fmt(q) + ") = df/dq with k = 4.5", dfdq,

@@ -2,6 +2,7 @@
 // that a formula which forgets m or k, or the factor 1/2, cannot pass by accident.
 #include "compare.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "spring_1d.h"
 
 #include <gsl/gsl_integration.h>
@@ -9,9 +10,12 @@
 #include <cmath>
 
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 WB_TEST(KineticEnergy, IsHalfMassTimesVelocitySquared, 2, "kinetic_energy") {
   const wb::Spring1D s(2.5, 7.0);
+  EXPECT_TRUE(same_answer_twice("T(qdot = -3) with m = 2.5, called twice",
+                                wb::kinetic_energy(s, -3.0), wb::kinetic_energy(s, -3.0)));
   for (double qdot : {-3.0, -0.5, 0.0, 1.0, 4.0})
     EXPECT_TRUE(near_rel("T(qdot = " + wb::test::fmt(qdot) + ") with m = 2.5",
                          0.5 * 2.5 * qdot * qdot, wb::kinetic_energy(s, qdot), 1e-14, 1e-12,
@@ -46,6 +50,8 @@ WB_TEST(PotentialEnergy, IsTheWorkDoneAgainstHookesForce, 2, "potential_energy")
 
 WB_TEST(PotentialEnergy, IsZeroAtRestAndEvenInQ, 1, "potential_energy") {
   const wb::Spring1D s(0.5, 3.0);
+  EXPECT_TRUE(same_answer_twice("V(q = -1.5) with k = 3, called twice",
+                                wb::potential_energy(s, -1.5), wb::potential_energy(s, -1.5)));
   EXPECT_TRUE(near_rel("V at rest (q = 0)", 0.0, wb::potential_energy(s, 0.0), 1e-15));
   for (double q : {0.25, 1.0, 5.0})
     EXPECT_TRUE(near_rel("V(-q) against V(q) for q = " + wb::test::fmt(q),

@@ -1,7 +1,7 @@
 // Chapter 1, hidden tests: graded like the public ones, shown to students only after the due
 // date (Gradescope visibility "after_due_date"), never part of the handout. They check the
-// same contract from angles the public tests do not: scaling of V, and the exact motion run
-// backwards in time.
+// same contract from angles the public tests do not: scaling of V, the exact motion run
+// backwards in time, the force as a linear map that ignores the mass, T in proportion to m.
 #include "compare.h"
 #include "graded.h"
 #include "spring_1d.h"
@@ -37,4 +37,23 @@ WB_TEST(ExactSolution, RunsBackwardsInTime, 2, "exact_solution") {
   EXPECT_TRUE(near_rel("q after running 1.7 s back and 1.7 s forward", q0, back.q, 1e-12, 1.0,
                        "the exact motion is reversible: from y(t), going -t returns to y(0)"));
   EXPECT_TRUE(near_rel("v after running back and forward", v0, back.v, 1e-12, 1.0));
+}
+
+WB_TEST(Force, IsLinearInTheDisplacementAndIgnoresTheMass, 1, "force") {
+  const wb::Spring1D light(0.2, 5.3), heavy(7.0, 5.3);
+  const double q1 = 0.45, q2 = -1.8;
+  EXPECT_TRUE(near_rel("f(2 q1 - 3 q2) against 2 f(q1) - 3 f(q2) for k = 5.3",
+                       2 * wb::force(light, q1) - 3 * wb::force(light, q2),
+                       wb::force(light, 2 * q1 - 3 * q2), 1e-13, 1.0,
+                       "Hooke's force -k q is linear in q: no constant, no square"));
+  EXPECT_TRUE(near_rel("f(q = -1.8) for m = 7 against m = 0.2 (k = 5.3)", wb::force(light, q2),
+                       wb::force(heavy, q2), 1e-14, 1.0, "the spring's force does not depend on the mass"));
+}
+
+WB_TEST(KineticEnergy, IsProportionalToTheMass, 1, "kinetic_energy") {
+  const wb::Spring1D a(0.35, 2.0), b(4.2, 2.0);  // 12 times the mass
+  for (double qdot : {-2.2, 0.9})
+    EXPECT_TRUE(near_rel("T(qdot = " + fmt(qdot) + ") for m = 4.2 against 12 times m = 0.35",
+                         12 * wb::kinetic_energy(a, qdot), wb::kinetic_energy(b, qdot), 1e-13,
+                         1e-12, "T = 1/2 m qdot^2 grows with the mass, not with the stiffness"));
 }
