@@ -5,6 +5,7 @@
 #include "compare.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "phase_space.h"
 
 #include <cmath>
@@ -13,6 +14,7 @@
 using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -36,6 +38,9 @@ double energy(double m, double k, const Eigen::Vector2d& y) {
 WB_TEST(TotalEnergy, IsKineticPlusPotential, 3, "total_energy") {
   const double m = 2.5, k = 7.0;
   const wb::Spring1D s(m, k);
+  EXPECT_TRUE(same_answer_twice("H at y = (v, q) = (-2, 0.5), called twice",
+                                wb::total_energy(s, Eigen::Vector2d(-2.0, 0.5)),
+                                wb::total_energy(s, Eigen::Vector2d(-2.0, 0.5))));
   for (const Eigen::Vector2d& y : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0),
                                   Eigen::Vector2d(-2.0, 0.5), Eigen::Vector2d(0.3, -3.0)}) {
     const double H = wb::total_energy(s, y);
@@ -81,6 +86,8 @@ WB_TEST(TotalEnergy, IsConstantAlongTheExactMotion, 1, "total_energy") {
 WB_TEST(LevelSet, PointsHaveTheRequestedEnergy, 3, "level_set_point") {
   const double m = 2.5, k = 7.0;
   const wb::Spring1D s(m, k);
+  EXPECT_TRUE(same_answer_twice("level-set point at E = 2, theta = 2.2, called twice",
+                                wb::level_set_point(s, 2.0, 2.2), wb::level_set_point(s, 2.0, 2.2)));
   for (double E : {0.3, 2.0, 12.5})
     for (int i = 0; i < 10; ++i) {
       const double theta = 0.1 + 2 * M_PI * i / 10;

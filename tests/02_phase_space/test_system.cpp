@@ -4,11 +4,13 @@
 #include "compare.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "phase_space.h"
 
 using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -22,6 +24,8 @@ std::string state(const Eigen::Vector2d& y) {
 
 WB_TEST(PhaseMatrix, IsDiagonalWithTheMassOnTheVelocityRow, 2, "phase_matrix") {
   const double m = 2.5;
+  EXPECT_TRUE(same_answer_twice("A for m = 2.5, k = 7, called twice", wb::phase_matrix({m, 7.0}),
+                                wb::phase_matrix({m, 7.0})));
   for (double k : {7.0, 0.3}) {
     Eigen::Matrix2d A;
     A << m, 0.0, 0.0, 1.0;
@@ -34,6 +38,9 @@ WB_TEST(PhaseMatrix, IsDiagonalWithTheMassOnTheVelocityRow, 2, "phase_matrix") {
 
 WB_TEST(PhaseRhs, IsTheSpringForceThenTheVelocity, 2, "phase_rhs") {
   const wb::Spring1D s(1.5, 6.0);
+  EXPECT_TRUE(same_answer_twice("f(y) at y = (v, q) = (-0.7, 1.3), called twice",
+                                wb::phase_rhs(s, Eigen::Vector2d(-0.7, 1.3)),
+                                wb::phase_rhs(s, Eigen::Vector2d(-0.7, 1.3))));
   for (const Eigen::Vector2d& y : {Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(2.0, 0.0),
                                   Eigen::Vector2d(-0.7, 1.3), Eigen::Vector2d(3.0, -2.5)}) {
     const Eigen::Vector2d f = wb::phase_rhs(s, y);

@@ -4,6 +4,7 @@
 #include "compare.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "gsl_reference.h"
 #include "phase_space.h"
 
@@ -16,6 +17,7 @@ using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -68,6 +70,9 @@ WB_TEST(VectorField, SatisfiesAYdotEqualsF, 3, "vector_field") {
 WB_TEST(VectorField, MatchesTheChapterOneForceOverTheMass, 2, "vector_field") {
   const double m = 0.4, k = 1.8;
   const wb::Spring1D s(m, k);
+  EXPECT_TRUE(same_answer_twice("ydot at y = (v, q) = (1.2, -0.9), called twice",
+                                wb::vector_field(s, Eigen::Vector2d(1.2, -0.9)),
+                                wb::vector_field(s, Eigen::Vector2d(1.2, -0.9))));
   for (const auto& y : sample_states()) {
     const Eigen::Vector2d ydot = wb::vector_field(s, y);
     const double v = y[0], q = y[1];
