@@ -11,6 +11,7 @@
 #include "compare.h"
 #include "gsl_reference.h"
 #include "integrator.h"
+#include "same_answer.h"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -64,7 +65,10 @@ void expect_each_mass_divides_its_own_force(StepFn&& step, double h, Factor&& fa
   m << 0.5, 2.0, 4.5;
   k << 2.0, 2.0, 0.5;
   const Dynamics d = oscillators(m, k);
-  State y(VectorXd::Constant(3, 0.9), VectorXd::Constant(3, -0.6));
+  VectorXd q0(3), v0(3);  // displacements and velocities of both signs
+  q0 << 0.9, -1.2, 0.5;
+  v0 << -0.6, 0.4, 1.1;
+  State y(q0, v0);
   Workspace ws(3);
   for (int n = 1; n <= 5; ++n) {
     VectorXd E(3);
@@ -80,30 +84,56 @@ void expect_each_mass_divides_its_own_force(StepFn&& step, double h, Factor&& fa
   }
 }
 
+/// Takes one step of `step` twice from the same state (q, v) = ((0.9, -1.4, 0.3), (-0.6, 0.8,
+/// -1.1)) on three springs of different masses, the second time with the workspace the first
+/// step left behind (its contents are garbage on entry either way), and checks that both steps
+/// gave the same state: a step that keeps state between calls (a static force accumulator, a
+/// counter) does not.
+template <class StepFn>
+void expect_same_step_twice(StepFn&& step, const std::string& method) {
+  VectorXd m(3), k(3), q(3), v(3);
+  m << 0.5, 2.0, 4.5;
+  k << 2.0, 3.5, 0.5;
+  q << 0.9, -1.4, 0.3;
+  v << -0.6, 0.8, -1.1;
+  const Dynamics d = oscillators(m, k);
+  Workspace ws(3);
+  State first(q, v), second(q, v);
+  step(d, 0.15, first, ws);
+  step(d, 0.15, second, ws);
+  Eigen::MatrixXd a(3, 2), b(3, 2);
+  a << first.q, first.v;
+  b << second.q, second.v;
+  EXPECT_TRUE(same_answer_twice("(q+, v+) of one " + method + " step (dt = 0.15, columns q+ "
+                                "and v+), taken twice from the same (q, v)", a, b));
+}
+
 /// Runs 25 steps of `step` on the harmonic oscillator m = 2.5, k = 10 (w = 2) from
-/// (q, v) = (1.3, -0.4) at each z in zs (h = z / w), and checks the energy factor E(y+)/E(y) of
-/// every step against factor(z), the method's closed form |R(iz)|^2 on the spring.
+/// (q, v) = (1.3, -0.4) and from (-0.8, -1.1) at each z in zs (h = z / w), and checks the energy
+/// factor E(y+)/E(y) of every step against factor(z), the method's closed form |R(iz)|^2 on the
+/// spring.
 template <class StepFn, class Factor>
 void expect_energy_factor_each_step(StepFn&& step, const std::vector<double>& zs,
                                     Factor&& factor, const std::string& factor_text,
                                     const std::string& hint) {
   const double m = 2.5, k = 10.0, w = 2.0;
   const Dynamics d = oscillator(m, k);
-  for (double z : zs) {
-    const double h = z / w;
-    State y = state(1.3, -0.4);
-    Workspace ws(1);
-    for (int n = 1; n <= 25; ++n) {
-      const double E = oscillator_energy(m, k, y);
-      const std::string from = state_text(y);
-      step(d, h, y, ws);
-      const std::string what = "energy factor per step E(y+)/E(y), expected " + factor_text +
-                               " (z = h w = " + fmt(z) + "; m = " + fmt(m) + ", k = " + fmt(k) +
-                               ", h = " + fmt(h) + ", step " + std::to_string(n) + " from " +
-                               from + ")";
-      ASSERT_TRUE(near_rel(what, factor(z), oscillator_energy(m, k, y) / E, 1e-12, 1.0, hint));
+  for (const State& y0 : {state(1.3, -0.4), state(-0.8, -1.1)})
+    for (double z : zs) {
+      const double h = z / w;
+      State y = y0;
+      Workspace ws(1);
+      for (int n = 1; n <= 25; ++n) {
+        const double E = oscillator_energy(m, k, y);
+        const std::string from = state_text(y);
+        step(d, h, y, ws);
+        const std::string what = "energy factor per step E(y+)/E(y), expected " + factor_text +
+                                 " (z = h w = " + fmt(z) + "; m = " + fmt(m) + ", k = " + fmt(k) +
+                                 ", h = " + fmt(h) + ", step " + std::to_string(n) + " from " +
+                                 from + ")";
+        ASSERT_TRUE(near_rel(what, factor(z), oscillator_energy(m, k, y) / E, 1e-12, 1.0, hint));
+      }
     }
-  }
 }
 
 /// Runs up to 100 steps of `step` on the spring m = 1.5, k = 6 (w = 2) from (q, v) = (0.7, 1.1)

@@ -40,6 +40,10 @@ WB_TEST(BackwardEuler1D, SolvesTheImplicitEquations, 2, "backward_euler_1d") {
   // The definition itself, A (y+ - y) / dt = f(y+):  m (v+ - v) = -dt k q+,  q+ - q = dt v+.
   const double m = 0.6, k = 7.5;
   const wb::Spring1D s(m, k);
+  const wb::State1D once = wb::backward_euler_1d(s, {-0.9, 1.7}, 0.2);
+  const wb::State1D twice = wb::backward_euler_1d(s, {-0.9, 1.7}, 0.2);
+  EXPECT_TRUE(same_answer_twice("(q+, v+) from (q, v) = (-0.9, 1.7), dt = 0.2, called twice",
+                                Eigen::Vector2d(once.q, once.v), Eigen::Vector2d(twice.q, twice.v)));
   for (double h : {0.01, 0.2, 1.0}) {
     const wb::State1D y{-0.9, 1.7};
     const wb::State1D yp = wb::backward_euler_1d(s, y, h);

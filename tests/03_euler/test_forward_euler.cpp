@@ -12,11 +12,13 @@ using namespace wb::test;
 
 namespace {
 const char* kNewVelocityHint =
-    "forward Euler moves q with the OLD velocity v^t: update q before v, or keep a copy. "
-    "With q+ = q + dt v+ you wrote symplectic Euler";
+    "forward Euler takes everything from the OLD state: q+ = q + dt v^t and v+ = v^t + dt M^-1 "
+    "f(q^t, v^t). Moving q with v+ is symplectic Euler; taking the force at the moved q is "
+    "another symplectic method: neither is forward Euler";
 }
 
 WB_TEST(ForwardEuler, EnergyGrowsByOnePlusZSquaredEachStep, 3, "forward_euler_step") {
+  expect_same_step_twice(wb::forward_euler_step, "forward Euler");
   expect_energy_factor_each_step(
       wb::forward_euler_step, {0.1, 0.5, 1.5}, [](double z) { return 1 + z * z; }, "1 + z^2",
       std::string(kNewVelocityHint) + "; and v+ = v + dt f / m: divide the force by the mass");
@@ -35,8 +37,8 @@ WB_TEST(ForwardEuler, OneStepMapHasDeterminantOnePlusZSquared, 1, "forward_euler
     EXPECT_TRUE(near_rel("determinant of forward Euler's one-step map (q, v) -> (q+, v+), "
                          "expected 1 + z^2 (z = " + fmt(z) + ", m = 0.5, k = 4.5)",
                          1 + z * z, S.determinant(), 1e-12, 1.0,
-                         "the map is [1 h; -h k/m 1]: a determinant of 1 means q moved with v+ "
-                         "(symplectic Euler)"));
+                         "the map is [1 h; -h k/m 1]: a determinant of 1 means a symplectic "
+                         "method (q moved with v+, or the force taken at the moved q)"));
   }
 }
 

@@ -50,6 +50,7 @@ WB_TEST(SymplecticEuler, KeepsItsModifiedEnergyConstantOver100000Steps, 3,
 }
 
 WB_TEST(SymplecticEuler, OneStepMapHasDeterminantOne, 1, "symplectic_euler_step") {
+  expect_same_step_twice(wb::symplectic_euler_step, "symplectic Euler");
   const wb::Dynamics d = oscillator(0.5, 4.5);  // w = 3
   for (double z : {0.3, 1.2, 1.9}) {
     const Eigen::Matrix2d S = one_step_matrix([&](wb::State y) {
