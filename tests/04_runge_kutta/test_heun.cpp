@@ -38,6 +38,7 @@ WB_TEST(Heun, GrowsAtEveryStepSize, 1, "heun_step") {
 }
 
 WB_TEST(Heun, DividesEachForceByItsOwnMass, 1, "heun_step") {
+  expect_same_step_twice(wb::heun_step, "Heun");
   wb::test::expect_each_mass_divides_its_own_force(
       wb::heun_step, 0.3, [](double z) { return 1 + std::pow(z, 4) / 4; }, "1 + z^4/4",
       "each slope is A^-1 f: force i divided by mass i (wb::slope does it)");
