@@ -6,6 +6,7 @@
 #pragma once
 
 #include "compare.h"
+#include "observations.h"
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -26,6 +27,10 @@ inline ::testing::AssertionResult same_answer_twice(const std::string& what,
                                                     const Eigen::MatrixXd& first,
                                                     const Eigen::MatrixXd& second) {
   const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const bool shaped = first.rows() == second.rows() && first.cols() == second.cols();
+  // Observed as a relation (both answers are the code under test's), to the last bit.
+  observe({what, Predicate::absolute, first, second, 0.0, 0.0, kStateKeptHint,
+           shaped && first.binaryExpr(second, same).all(), true});
   if (first.rows() != second.rows() || first.cols() != second.cols())
     return ::testing::AssertionFailure()
            << what << ": the same input twice gave two different answers: state kept between "

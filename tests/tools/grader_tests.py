@@ -454,7 +454,41 @@ def cmd_student(args):
     print(output[-3000:])
     check(proc.returncode == 0 and output.count(f"Chapter {first.number}") == 2 and
           "changed" in output, "watch re-runs check after a file is saved")
+    diagnosis_in_handout(tool, handout, build, first)
     return finish()
+
+
+def diagnosis_in_handout(tool, handout, build, chapter):
+    """The handout has the mistakes' signatures, not the mutants: a catalogued mistake copied in
+    is named by check; a fresh one gets what its numbers show, and no contradicting hint."""
+    check(not list(handout.glob("tests/mutants/**/*.cpp")) and
+          (handout / "chapters" / chapter.name / "mistakes.json").is_file(),
+          "the handout ships chapters/NN/mistakes.json and no mutant")
+    mutant = next(iter(sorted((ROOT / "tests" / "mutants" / chapter.name).glob("force.*.cpp"))), None)
+    target = handout / "chapters" / chapter.name / "force.cpp"
+    if mutant is None or not target.is_file():
+        check(False, f"{chapter.name} has a force exercise and a mutant of it")
+        return
+    original = target.read_text()
+
+    def check_with(source):
+        target.write_text(source)
+        proc = subprocess.run(tool + ["check", chapter.number, "--build-dir", str(build)],
+                              cwd=handout, capture_output=True, text=True, timeout=900)
+        print(proc.stdout[-3000:], proc.stderr[-1000:])
+        return proc.stdout
+    try:
+        name = mutant.stem.split(".", 1)[1]
+        out = check_with(mutant.read_text())
+        check(f'looks like "{name}"' in out, f"check names the mistake of a mutant copied into "
+                                            f"the handout ({name})")
+        fresh = original.replace("WB_NOT_IMPLEMENTED();", "return -2 * s.k * q;")
+        out = check_with(fresh)
+        check("got = 2 x expected" in out and "looks like" not in out,
+              "a mistake outside the catalogue (f = -2 k q) gets what its numbers show: "
+              "got = 2 x expected")
+    finally:
+        target.write_text(original)
 
 
 def main():

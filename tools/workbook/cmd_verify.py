@@ -38,9 +38,17 @@ def mutant_program(chapter, path):
 
 
 def mistake_of(path):
-    for line in path.read_text().splitlines():
+    """The mistake a mutant models: its first comment after '--', continued over the comment
+    lines that follow it."""
+    lines = path.read_text().splitlines()
+    for i, line in enumerate(lines):
         if "MUTANT" in line:
-            return line.split("--", 1)[-1].strip() if "--" in line else line.strip("/ ")
+            text = [line.split("--", 1)[-1].strip() if "--" in line else line.strip("/ ")]
+            for more in lines[i + 1:]:
+                if not more.startswith("//"):
+                    break
+                text.append(more.lstrip("/ ").strip())
+            return " ".join(t for t in text if t)
     return "(no '// MUTANT name -- mistake' comment)"
 
 
