@@ -1,11 +1,25 @@
 """Running untrusted code: the student's compiles and the student's test programs.
 
-As root, each test runs as a fresh, otherwise unused user id (there is no need for it to exist
-in /etc/passwd): it owns only its test's private folder, cannot read the instructor tree, the
-build slot or the other chapters' programs, and once the test is over every process of that
-uid is killed (kill(-1) sent *as* that uid reaches exactly its own processes). Without root
-there is no second user; tests still run in a fresh folder, with limits, in their own session.
-See grading/__init__.py for the threat model.
+Two layers, each used where the machine allows it (see isolation()):
+
+* bubblewrap (`bwrap`, Debian's package bubblewrap): the process gets its own mount, PID,
+  network, IPC and UTS namespaces. Only the system folders (/usr, /etc and the /bin, /lib...
+  links) are mounted, read-only, plus what the process needs: for a test its private folder
+  (the program, read-only; its working folder, a small tmpfs; the report file), for a compile
+  the student's chapters/ folder of the slot (read-only) and the compile's output folder.
+  The instructor tree, the slot's solutions and build, other users' files, /tmp and the
+  network are not there at all. The PID namespace dies with the test, and every process
+  forked in it with it.
+* As root, each test and each student compile runs as a fresh, otherwise unused user id (there
+  is no need for it to exist in /etc/passwd): it owns only its test's private folder, cannot
+  read the instructor tree, the build slot or the other chapters' programs, and once the test
+  is over every process of that uid is killed (kill(-1) sent *as* that uid reaches exactly
+  its own processes). Without root there is no second user.
+Limits (time, CPU, memory, file size, open files, processes) apply in every case. Where
+bubblewrap cannot create its namespaces (no user namespaces for unprivileged users, as in
+many containers; detected once by a trivial bwrap run as the sandbox user), the uid layer
+alone runs: the fallback. WB_GRADER_ISOLATION=uid forces the fallback, =bwrap insists on
+bubblewrap (an error where it cannot run). See grading/__init__.py for the threat model.
 """
 import errno
 import fcntl
@@ -30,6 +44,8 @@ UID_LOCKS = Path("/run/wb-grader-uids") if Path("/run").is_dir() else Path("/tmp
 OUTPUT_LIMIT = 64 * 1024          # what we keep of a test's stdout+stderr
 FILE_LIMIT = 64 * 1024 * 1024     # largest file a test may write (RLIMIT_FSIZE)
 REPORT_LIMIT = 16 * 1024 * 1024
+TMPFS_LIMIT = 256 * 1024 * 1024   # a test's working folder and /tmp under bubblewrap
+ISOLATION_ENV = "WB_GRADER_ISOLATION"   # auto (default) | bwrap | uid (the fallback)
 
 
 # ---------------------------------------------------------------- user ids
@@ -136,6 +152,107 @@ def _limits(uid, seconds, memory_mb, file_bytes, processes):
     return apply
 
 
+# ---------------------------------------------------------------- bubblewrap
+
+@dataclass
+class Isolation:
+    bwrap: bool          # bubblewrap namespaces around every student process
+    uid: bool            # a throw-away user id per test and per build (root only)
+    reason: str = ""     # why bubblewrap is not used, when it is not
+
+    @property
+    def name(self):
+        """'bwrap+uid', 'bwrap', 'uid' or 'none' (results.json's extra_data.isolation)."""
+        return "+".join(n for n, on in (("bwrap", self.bwrap), ("uid", self.uid)) if on) \
+            or "none"
+
+    def describe(self):
+        parts = []
+        if self.bwrap:
+            parts.append("bubblewrap (no network, private /tmp, nothing of the instructor "
+                         "tree visible, its own PID namespace)")
+        if self.uid:
+            parts.append("a throw-away user id")
+        text = " + ".join(parts) or "your own user id (not root: no second user)"
+        text += ", with time, memory, file-size and process limits"
+        if not self.bwrap and self.reason:
+            text += f"; bubblewrap not used: {self.reason}"
+        return text
+
+    def extra_data(self):
+        return {"name": self.name, "bwrap": self.bwrap, "uid": self.uid,
+                "description": self.describe()}
+
+
+_isolation = None
+_isolation_lock = threading.Lock()
+
+
+def _system_mounts():
+    """bwrap arguments: the system folders, read-only; the merged-/usr links as links."""
+    args = ["--ro-bind", "/usr", "/usr", "--ro-bind", "/etc", "/etc"]
+    for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
+        if os.path.islink(top):
+            args += ["--symlink", os.readlink(top), top]
+        elif os.path.isdir(top):
+            args += ["--ro-bind", top, top]
+    return args + ["--proc", "/proc", "--dev", "/dev",
+                   "--size", str(TMPFS_LIMIT), "--tmpfs", "/tmp"]
+
+
+def bwrap_argv(argv, ro=(), rw=(), tmpfs=(), chdir=None):
+    """The bwrap command line that runs argv with only the system folders, `ro` (read-only)
+    and `rw` (writable) paths (each mounted at its own path, in this order), and small tmpfs
+    folders at `tmpfs`. No network, its own PID namespace, killed with its parent."""
+    args = ["bwrap", "--unshare-all", "--die-with-parent", *_system_mounts()]
+    for path in ro:
+        args += ["--ro-bind", str(path), str(path)]
+    for path in tmpfs:
+        args += ["--size", str(TMPFS_LIMIT), "--tmpfs", str(path)]
+    for path in rw:
+        args += ["--bind", str(path), str(path)]
+    if chdir:
+        args += ["--chdir", str(chdir)]
+    return args + ["--", *map(str, argv)]
+
+
+def _probe_bwrap():
+    """'' when bwrap can sandbox a process here, as the sandbox would run it (as a throw-away
+    uid when we are root); else the reason."""
+    if not shutil.which("bwrap"):
+        return "bwrap is not installed (Debian package bubblewrap)"
+    user = UserId() if ISOLATED else None
+    try:
+        proc = subprocess.run(bwrap_argv(["/bin/true"]), stdin=subprocess.DEVNULL,
+                              capture_output=True, text=True, errors="replace", timeout=60,
+                              preexec_fn=_limits(user.uid if user else None, 30, 0,
+                                                 FILE_LIMIT, 64))
+    except (OSError, subprocess.TimeoutExpired) as e:
+        return f"bwrap did not run ({e})"
+    finally:
+        if user:
+            user.release()
+    if proc.returncode != 0:
+        return ("bwrap cannot create its namespaces here (" +
+                (proc.stderr.strip().splitlines() or [f"exit {proc.returncode}"])[-1] + ")")
+    return ""
+
+
+def isolation():
+    """How student processes are isolated on this machine (decided once per process)."""
+    global _isolation
+    with _isolation_lock:
+        if _isolation is None:
+            wanted = os.environ.get(ISOLATION_ENV, "auto").strip().lower() or "auto"
+            if wanted not in ("auto", "bwrap", "uid"):
+                raise RuntimeError(f"{ISOLATION_ENV}={wanted}: use auto, bwrap or uid")
+            reason = f"{ISOLATION_ENV}=uid" if wanted == "uid" else _probe_bwrap()
+            if wanted == "bwrap" and reason:
+                raise RuntimeError(f"{ISOLATION_ENV}=bwrap, but {reason}")
+            _isolation = Isolation(bwrap=not reason, uid=ISOLATED, reason=reason)
+        return _isolation
+
+
 def _kill_group(pid):
     try:
         os.killpg(pid, signal.SIGKILL)
@@ -215,9 +332,11 @@ class TestBox:
         os.chmod(target, 0o711 if ISOLATED else 0o700)
         return target
 
-    def run(self, name, args, timeout=30, memory_mb=2048, report=True):
+    def run(self, name, args, timeout=30, memory_mb=2048, report=True, pass_fds=()):
         """Runs bin/NAME ARGS... in a fresh folder. With report=True a GoogleTest JSON report
-        is requested at a random path and returned as text (None if absent or tampered)."""
+        is requested at a random path and returned as text (None if absent or tampered).
+        pass_fds: file descriptors the program inherits (under bubblewrap too)."""
+        iso = isolation()
         token = secrets.token_hex(12)
         box = self.base / f"t-{token}"
         work = box / "work"
@@ -239,6 +358,18 @@ class TestBox:
             argv = [str(program), *args, "--gtest_color=no"]
             if report:
                 argv.append(f"--gtest_output=json:{report_path}")
+            if iso.bwrap:
+                # The box is read-only inside (the program cannot be replaced, nothing big can
+                # be left on disk); the working folder is a small tmpfs; the report file is
+                # made here and is the one writable path of the box.
+                writable = []
+                if report:
+                    fd = os.open(report_path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600)
+                    os.close(fd)
+                    if user:
+                        os.chown(report_path, user.uid, user.uid)
+                    writable.append(report_path)
+                argv = bwrap_argv(argv, ro=[box], tmpfs=[work], rw=writable, chdir=work)
             env = {"PATH": "/usr/bin:/bin", "HOME": str(work), "TMPDIR": str(work),
                    "LANG": "C.UTF-8"}
             out_fd = os.open(out_path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600)
@@ -246,7 +377,7 @@ class TestBox:
             try:
                 proc = subprocess.Popen(
                     argv, cwd=work, env=env, stdin=subprocess.DEVNULL, stdout=out_fd,
-                    stderr=out_fd, close_fds=True,
+                    stderr=out_fd, close_fds=True, pass_fds=tuple(pass_fds),
                     preexec_fn=_limits(user.uid if user else None, timeout, memory_mb,
                                        FILE_LIMIT, 64))
             finally:
@@ -262,9 +393,13 @@ class TestBox:
             _kill_group(proc.pid)
             if user:
                 user.kill_all()
+            if iso.bwrap and 128 < code < 128 + 65:
+                code = -(code - 128)      # bwrap reports a signal as 128 + its number
             if code == -signal.SIGXCPU or (code == -signal.SIGKILL and seconds >= timeout):
                 timed_out = True
             text = read_private(report_path) if report else None
+            if text == "":
+                text = None               # the file we made, never written: no report
             return Run(code, read_tail(out_path), timed_out, seconds, text)
         finally:
             if user:
@@ -287,15 +422,17 @@ class TestBox:
 
 # ---------------------------------------------------------------- compiling student code
 
-SANDBOX_ENV = "WB_SANDBOX"   # JSON: {"uid": N, "tmp": dir, "sources": [dirs]}
+SANDBOX_ENV = "WB_SANDBOX"   # JSON: {"uid": N, "tmp": dir, "sources": [dirs], "bwrap": bool}
 
 
 def compile_main(argv):
     """CMake's compiler launcher in a grading build: `launcher COMPILER ARGS...`.
 
     A compile of a file under one of the sandboxed source folders (the student's chapters/)
-    runs as the build's throw-away uid, in a private temporary folder, with limits; its object
-    and dependency file are then moved into the build folder by us. Any other compile (the
+    runs as the build's throw-away uid, in a private temporary folder, with limits (and with
+    "bwrap": inside bubblewrap, where only the system folders, the sandboxed source folders,
+    read-only, and that temporary folder exist); its object and dependency file are then
+    moved into the build folder by us. Any other compile (the
     reference, the tests) runs as is. Without WB_SANDBOX in the environment, everything runs
     as is."""
     config = os.environ.get(SANDBOX_ENV)
@@ -317,6 +454,8 @@ def compile_main(argv):
         if uid is not None:
             os.chown(tmp, uid, uid)
         env = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "TMPDIR": str(tmp)}
+        if config.get("bwrap"):
+            args = bwrap_argv(args, ro=config["sources"], rw=[tmp], chdir=tmp)
         try:
             code = subprocess.run(args, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
                                   preexec_fn=_limits(uid, 300, 4096, 256 << 20, 64),
