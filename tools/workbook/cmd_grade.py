@@ -7,6 +7,7 @@ How it works, and what it protects against, is in tools/workbook/grading/__init_
 import csv
 import os
 import sys
+import tempfile
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -15,7 +16,7 @@ from pathlib import Path
 from .common import ROOT, WorkbookError, chapters, say, \
     select_chapters, stderr
 from .grading import grade as grading, sandbox, submission
-from .grading.slot import Slot
+from .grading.slot import Slot, protect_tree
 
 
 def add_common(p):
@@ -44,8 +45,9 @@ def register(sub):
                    help="only build the reference side into --cache (the Gradescope image "
                         "does this once in setup.sh)")
     p.add_argument("--protect-source", action="store_true",
-                   help="as root: make the instructor tree readable by root only before "
-                        "grading (run_autograder does this inside Gradescope's container)")
+                   help="as root: close the secret parts of the instructor tree to other "
+                        "users even when bubblewrap hides it (without bubblewrap, as root, "
+                        "grade always does)")
     p.set_defaults(func=run_grade)
 
     p = sub.add_parser("grade-all", help="grade every submission in a folder (one sub-folder "
@@ -87,23 +89,64 @@ def prepare(slot, to_build, configured, quiet=False):
     return {ch.name: slot.manifest(ch) for ch in to_build}
 
 
-def warn_isolation():
+def secure(slot, force=False):
+    """Before any student code runs: say how it is isolated and, where the instructor tree
+    would be visible to it, close the tree's secret parts to other users (or refuse).
+
+    With bubblewrap the tree is not mounted in the sandbox at all, so nothing is changed (unless
+    --protect-source). As root without it, the sandbox is a throw-away uid, which is an "other"
+    user: the secret parts (slot.PUBLIC_TOP says what is not secret) lose their permissions for
+    others. The owner's and the group's stay as they were, so the instructor's own use of the
+    tree is unchanged; the change is kept afterwards and said once (a second run changes
+    nothing)."""
+    try:
+        iso = sandbox.isolation()
+    except RuntimeError as e:     # WB_GRADER_ISOLATION=bwrap where bubblewrap cannot run
+        raise WorkbookError(str(e))
+    say(f"isolation: {iso.describe()}")
     if not sandbox.ISOLATED:
-        say("warning: not running as root, so the student's code runs as you and can read "
-            "what you can read (solutions/ included). Grade untrusted code as root in a "
-            "container (or on Gradescope, where run_autograder does this).")
-    elif grading.instructor_tree_exposed():
-        say(f"warning: {ROOT}/solutions is readable by every user, so a test could open it by "
-            f"its absolute path. Run `chmod 700 {ROOT}` (or grade with --protect-source) "
-            "to close that.")
+        if force:
+            raise WorkbookError("--protect-source needs root")
+        if not iso.bwrap:
+            say("warning: not running as root and without bubblewrap, so the student's code "
+                "runs as you and can read what you can read (solutions/ included). Install "
+                "bubblewrap, or grade untrusted code as root in a container (or on "
+                "Gradescope, where run_autograder does this).")
+        return
+    if iso.bwrap and not force:
+        return
+    keep = [slot.path, tempfile.gettempdir()]
+    try:
+        changed = protect_tree(ROOT, keep)
+    except OSError as e:
+        raise WorkbookError(
+            f"refusing to grade: the student's code would run as another user on this machine, "
+            f"and {ROOT} could not be closed to other users ({e}). Run `chmod o-rwx "
+            f"{ROOT}/solutions {ROOT}/tests/hidden {ROOT}/.git` (and your build folders) "
+            "yourself, or install bubblewrap.")
+    if changed:
+        shown = ", ".join(str(p.relative_to(ROOT)) for p in changed[:8]) + \
+            (f" and {len(changed) - 8} more" if len(changed) > 8 else "")
+        say(f"protected the instructor tree: other users (the sandbox's) can no longer read "
+            f"{shown}; its owner and group keep their access (undo: chmod o+rX on them)")
 
 
-def protect_source():
-    if not sandbox.ISOLATED:
-        raise WorkbookError("--protect-source needs root")
-    for path in (ROOT, ROOT / "solutions", ROOT / "tests"):
-        if path.exists():
-            os.chmod(path, 0o700)
+def results_json(result):
+    """grade.results_json, with the isolation the student's code ran in (extra_data)."""
+    data = grading.results_json(result)
+    data["extra_data"]["isolation"] = isolation_data()
+    return data
+
+
+def isolation_data():
+    try:
+        return sandbox.isolation().extra_data()
+    except Exception as e:   # WB_GRADER_ISOLATION=bwrap where it cannot run: said as the error
+        return {"name": "unknown", "error": str(e)}
+
+
+def summary(result):
+    return grading.summary(result) + f"\n  isolation: {isolation_data()['name']}"
 
 
 def run_grade(args):
@@ -111,8 +154,6 @@ def run_grade(args):
     chosen = chosen_chapters(args)
     options = grading.Options(timeout=args.timeout, memory_mb=args.memory, jobs=jobs,
                               build_untouched=args.build_untouched)
-    if args.protect_source:
-        protect_source()
     if args.prepare_only:
         if not args.cache:
             raise WorkbookError("--prepare-only needs --cache DIR (where to keep the build)")
@@ -131,8 +172,6 @@ def run_grade(args):
         if not Path(args.submission).is_dir():
             raise WorkbookError(f"{args.submission} is not a folder. Give the student's "
                                 "workbook folder, or a folder holding their exercise files")
-        warn_isolation()
-        say(f"grading {args.submission} ...")
         if args.cache:
             slot = Slot(args.cache, jobs=jobs)
             to_build = chosen
@@ -141,6 +180,8 @@ def run_grade(args):
             sub = submission.collect(args.submission, chosen)
             to_build = [ch for ch in chosen
                         if args.build_untouched or grading.attempted(ch, sub.files)]
+        secure(slot, args.protect_source)
+        say(f"grading {args.submission} ...")
         manifests = prepare(slot, to_build, configured_for(chosen, args.cache)) if to_build else {}
         result = grading.grade(args.submission, slot, chosen, manifests, options,
                                student=student, say=say)
@@ -151,9 +192,9 @@ def run_grade(args):
     finally:
         if slot is not None and not args.cache:
             slot.remove()
-    grading.write_results(args.results, grading.results_json(result))
+    grading.write_results(args.results, results_json(result))
     say("")
-    say(grading.summary(result))
+    say(summary(result))
     text = grading.details(result)
     if text:
         say(text)
@@ -217,9 +258,9 @@ def run_grade_all(args):
     options = grading.Options(timeout=args.timeout, memory_mb=args.memory,
                               jobs=max(1, cores // workers), build_untouched=args.build_untouched)
     results_dir.mkdir(parents=True, exist_ok=True)
-    warn_isolation()
     slot = Slot(args.cache, jobs=cores)
     try:
+        secure(slot)
         say(f"preparing the grading build for {len(chosen)} chapter(s) ...")
         manifests = prepare(slot, chosen, configured_for(chosen, args.cache))
         say(f"grading {len(students)} submissions, {workers} at a time ...")
@@ -234,7 +275,7 @@ def run_grade_all(args):
             except Exception:
                 r = grading.failed_grade(path.name, grading.format_exception())
                 r.seconds = time.monotonic() - start
-            grading.write_results(results_dir / f"{path.name}.json", grading.results_json(r))
+            grading.write_results(results_dir / f"{path.name}.json", results_json(r))
             return r
 
         with ThreadPoolExecutor(max_workers=workers) as pool:

@@ -22,6 +22,7 @@ import fcntl
 import json
 import os
 import shutil
+import stat
 import subprocess
 import sys
 import tempfile
@@ -36,6 +37,60 @@ SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "__pycach
 SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "tests/sim", "plots/out",
               "bench/out"}
 OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests may read
+
+
+# The parts of the instructor tree a student may see (what the handout holds, `release`); the
+# rest (solutions/, tests/hidden, tests/mutants, .git, sim/, bench/, demo/, build folders and
+# anything unknown) is closed to other users by protect_tree().
+PUBLIC_TOP = {"chapters", "tests", "plots", "data", "tools", "README.md", "CONTRIBUTING.md",
+              "CMakeLists.txt", "workbook", ".gitignore", ".github", ".ci"}
+SECRET_TESTS = ("hidden", "mutants")
+
+
+def protect_tree(root, keep=()):
+    """Removes every permission of "other" users (the sandbox's throw-away uids are such
+    others: no group of theirs) from the secret parts of the instructor tree `root`. The
+    owner's and the group's permissions are not touched, nothing else is changed, and nothing
+    is restored afterwards (a restore would reopen the tree under a grader still running).
+    Folders in `keep` (the grading slot, the folder of the test boxes) stay reachable: each
+    folder on the way to one keeps only the right to pass (o=x), and its other entries are
+    closed. So do other grading slots found in the build folders (another grader's --cache,
+    e.g. the grader's own tests' in build/grader-cache). Returns the paths whose mode changed."""
+    root = Path(root).resolve()
+    keep = [Path(k).resolve() for k in keep]
+    for pattern in ("build*/*/launcher/sandbox.py", "build*/*/*/launcher/sandbox.py"):
+        keep += [found.parents[1] for found in root.glob(pattern)
+                 if (found.parents[1] / "lock").is_file()]
+    changed = []
+
+    def set_other(path, bits):
+        st = os.lstat(path)
+        if stat.S_ISLNK(st.st_mode):
+            return
+        mode = stat.S_IMODE(st.st_mode)
+        new = (mode & ~0o007) | bits
+        if new != mode:
+            os.chmod(path, new)
+            changed.append(path)
+
+    def close(path):
+        inner = [k for k in keep if k == path or path in k.parents]
+        if not inner:
+            set_other(path, 0)
+        elif path not in inner and path.is_dir() and not path.is_symlink():
+            set_other(path, 0o001)
+            for child in path.iterdir():
+                close(child)
+        # else: a kept folder itself (the slot sets its own modes)
+
+    for entry in sorted(root.iterdir()):
+        if entry.name == "tests" and entry.is_dir() and not entry.is_symlink():
+            for name in SECRET_TESTS:
+                if (entry / name).exists():
+                    close(entry / name)
+        elif entry.name not in PUBLIC_TOP:
+            close(entry)
+    return changed
 
 
 def _skipped(rel):
@@ -200,7 +255,8 @@ class Slot:
         if sandbox.ISOLATED:
             self.protect()
         config = {"uid": uid, "tmp": str(self.cc if sandbox.ISOLATED else self.path),
-                  "sources": [str(self.src / "chapters")]}
+                  "sources": [str(self.src / "chapters")],
+                  "bwrap": sandbox.isolation().bwrap}
         env = dict(os.environ, **{sandbox.SANDBOX_ENV: json.dumps(config)})
         result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs),
                                  f"test_{chapter.name}_student"],
