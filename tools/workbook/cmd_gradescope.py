@@ -23,7 +23,8 @@ set -euo pipefail
 cd /autograder/source
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
-apt-get install -y -qq --no-install-recommends python3 $(sed 's/#.*//' tools/packages/base.txt)
+apt-get install -y -qq --no-install-recommends python3 \
+  $(sed 's/#.*//' tools/packages/base.txt tools/packages/grader.txt)
 chmod 755 workbook run_autograder
 ./workbook grade --prepare-only --cache /autograder/wb-cache {options}
 chmod 700 /autograder/source /autograder/wb-cache
