@@ -136,11 +136,28 @@ def _drop(uid):
     os.setresuid(uid, uid, uid)
 
 
+def _own_processes():
+    uid = os.getuid()
+    count = 0
+    for entry in os.scandir("/proc"):
+        try:
+            count += entry.name.isdigit() and entry.stat().st_uid == uid
+        except OSError:
+            pass
+    return count
+
+
 def _limits(uid, seconds, memory_mb, file_bytes, processes):
+    # RLIMIT_NPROC counts every process of the real uid: a throw-away uid has none but the
+    # test's; without root it is our own uid, so the limit is on top of what we already run.
+    if uid is None and not ISOLATED:
+        processes += _own_processes()
+
     def apply():
         os.setsid()
         if uid is not None:
             _drop(uid)
+        if uid is not None or not ISOLATED:
             resource.setrlimit(resource.RLIMIT_NPROC, (processes, processes))
         if memory_mb:
             resource.setrlimit(resource.RLIMIT_AS, (memory_mb << 20, memory_mb << 20))
