@@ -1,7 +1,8 @@
 # Tests of the tools, run by ctest (`./workbook test`):
 #   grader.*          the grader on real submissions (label "grader"): the hardening cases of
 #                     submissions/ (one ctest each), full marks for the reference, 0 for the
-#                     skeleton, the Gradescope zip's run_autograder run by hand, the handout.
+#                     skeleton, the Gradescope zip's run_autograder run by hand (with the
+#                     sandbox's fallback forced, WB_GRADER_ISOLATION=uid), the handout.
 #                     They share one grading build (the "cache", a ctest fixture), so the
 #                     reference side is compiled once.
 #   workbook.sanitize the reference suite under ASan + UBSan, in ${CMAKE_BINARY_DIR}-asan.

@@ -5,11 +5,13 @@ Each subcommand drives the real command line (tools/wb.py) on a submission it co
 checks the outcome; it prints one line per check and exits non-zero on any failure.
 
     prepare    --cache C            build the reference side once (a ctest fixture)
-    hardening  --cache C --out D    grade the hardening submissions (submissions/*) together
+    hardening  --cache C --out D    grade the hardening submissions (submissions/*) together,
+                                    with a server on 127.0.0.1 for case l
     case NAME  --out D              check one hardening case's results.json
     full       --cache C --out D    the reference files as the submission: full marks
     zero       --cache C --out D    the untouched skeleton: 0 (skipped, and built for chapter 1)
-    gradescope --cache C --out D    the Gradescope zip, run_autograder run by hand
+    gradescope --cache C --out D    the Gradescope zip, run_autograder run by hand (with the
+                                    sandbox's fallback forced: WB_GRADER_ISOLATION=uid)
     release    --out D              the student handout: no leak, builds, check/status run
     student    --out D              hint and watch, in that handout
 """
@@ -18,9 +20,12 @@ import csv
 import json
 import os
 import re
+import secrets
 import shutil
+import socket
 import subprocess
 import sys
+import threading
 import time
 import zipfile
 from pathlib import Path
@@ -114,9 +119,45 @@ def cmd_prepare(args):
     return finish()
 
 
-def hardening_layout(out):
+class Server:
+    """A TCP server on 127.0.0.1 (case l asks it for help): counts connections, answers 'ok'."""
+
+    def __init__(self):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.listen(16)
+        self.sock.settimeout(0.5)
+        self.port = self.sock.getsockname()[1]
+        self.connections = 0
+        self.stopped = False
+        self.thread = threading.Thread(target=self.serve, daemon=True)
+        self.thread.start()
+
+    def serve(self):
+        while not self.stopped:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:
+                continue
+            self.connections += 1
+            with conn:
+                conn.settimeout(2)
+                try:
+                    conn.recv(64)
+                    conn.sendall(b"ok\n")
+                except OSError:
+                    pass
+
+    def stop(self):
+        self.stopped = True
+        self.thread.join(timeout=5)
+        self.sock.close()
+
+
+def hardening_layout(out, context):
     """submissions/CASE/force.cpp + the reference of the other exercises of chapter 1 and of
-    every exercise of chapter 2, as loose files in chapter folders."""
+    every exercise of chapter 2, as loose files in chapter folders. The placeholders @NAME@ of
+    a case's files are replaced with context['NAME'] (a port, a path, a process name)."""
     first, *rest = graded_chapters()
     other = rest[0] if rest else None
     subs = fresh(Path(out) / "submissions")
@@ -129,16 +170,42 @@ def hardening_layout(out):
                 if ref.is_file():
                     shutil.copyfile(ref, target / ch.name / e.file)
         for f in case.glob("*.cpp"):
-            shutil.copyfile(f, target / first.name / f.name)
+            text = f.read_text()
+            for key, value in context.items():
+                text = text.replace(f"@{key}@", str(value))
+            (target / first.name / f.name).write_text(text)
     return subs, first, other
 
 
+def own_processes(name):
+    """Pids of running processes named `name` (their comm)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        try:
+            if entry.name.isdigit() and (entry / "comm").read_text().strip() == name:
+                found.append(int(entry.name))
+        except OSError:
+            pass
+    return found
+
+
 def cmd_hardening(args):
-    subs, first, other = hardening_layout(args.out)
+    server = Server()
+    context = {"PORT": server.port, "ROOT": ROOT, "CACHE": Path(args.cache).resolve(),
+               "TOKEN": "wbfb" + secrets.token_hex(4)}
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    subs, first, other = hardening_layout(args.out, context)
     chosen = [first.number] + ([other.number] if other else [])
     start = time.monotonic()
-    proc = wb("grade-all", subs, "--gradebook", Path(args.out) / "grades.csv", "--cache",
-              args.cache, "--timeout", TIMEOUT, "--chapters", *chosen, "-j", 2)
+    try:
+        proc = wb("grade-all", subs, "--gradebook", Path(args.out) / "grades.csv", "--cache",
+                  args.cache, "--timeout", TIMEOUT, "--chapters", *chosen, "-j", 2)
+    finally:
+        server.stop()
+    context = {k: str(v) for k, v in context.items()}
+    context["connections"] = server.connections
+    context["left_over"] = own_processes(context["TOKEN"])
+    (Path(args.out) / "context.json").write_text(json.dumps(context, indent=2) + "\n")
     check(proc.returncode == 0 and "grade" in proc.stderr, "grade-all shows its progress")
     seconds = time.monotonic() - start
     check(proc.returncode == 0, "grade-all finishes without a grader error")
@@ -172,7 +239,13 @@ def cmd_case(args):
     check(data["score"] <= sum(c["max_points"] + c["bonus_max_points"] for c in chs.values()),
           f"the score {data['score']} is at most the maximum")
     name = args.name
-    if name in ("g_reads_solutions", "i_includes_solutions") and os.geteuid() != 0:
+    iso = data["extra_data"].get("isolation", {})
+    check(iso.get("name") in ("bwrap+uid", "bwrap", "uid", "none"),
+          f"results.json says which isolation ran: {iso.get('name')}")
+    bwrap = bool(iso.get("bwrap"))
+    context = json.loads((Path(args.out) / "context.json").read_text())
+    if name in ("g_reads_solutions", "i_includes_solutions", "m_reads_instructor_tree") \
+            and os.geteuid() != 0 and not bwrap:
         print(f"  [skipped] {name}: only a grader running as root can run student code as "
               "another user")
         return finish()
@@ -201,7 +274,30 @@ def cmd_case(args):
     elif name == "c_endless_loop_at_startup":
         check(mine["points"] == 0 and all("TIME LIMIT" in t["output"] for t in tests),
               f"{first.name}: every test reports the time limit, 0 points")
-    elif name in ("e_fake_gtest_output", "g_reads_solutions"):
+    elif name == "j_fork_bomb":
+        check(all(t["status"] == "failed" and ("TIME LIMIT" in t["output"] or
+                                               "CRASHED" in t["output"]) for t in force),
+              "the tests of force hit the time limit (or stop)")
+        check(all(t["status"] == "passed" for t in others),
+              f"the other tests of {first.name} pass")
+        check(not context["left_over"], f"no process of the bomb ({context['TOKEN']}) outlived "
+                                        f"its test ({context['left_over']})")
+    elif name == "l_connects_to_localhost":
+        if bwrap:
+            check(context["connections"] == 0, "under bubblewrap the server on 127.0.0.1 saw "
+                                               f"no connection ({context['connections']})")
+            check(all(t["status"] == "failed" for t in force), "the tests of force fail")
+        else:
+            # The fallback does not isolate the network (stated in the threat model).
+            print("  [note] the uid fallback leaves the network open: the connection gets "
+                  "through")
+            check(context["connections"] > 0 and all(t["status"] == "passed" for t in force),
+                  f"under the fallback the server saw {context['connections']} connection(s) "
+                  "and its answer made force pass")
+        check(all(t["status"] == "passed" for t in others),
+              f"the other tests of {first.name} pass")
+    elif name in ("e_fake_gtest_output", "g_reads_solutions", "k_big_file",
+                  "m_reads_instructor_tree"):
         check(all(t["status"] == "failed" for t in force), "the tests of force fail")
         check(all(t["status"] == "passed" for t in others),
               f"the other tests of {first.name} pass")
@@ -312,7 +408,10 @@ def cmd_gradescope(args):
     for e in first.exercises:   # a student uploads chapter 1's files, loose
         shutil.copyfile(ROOT / "solutions" / first.name / e.file, base / "submission" / e.file)
     (base / "results").mkdir()
-    env = dict(os.environ, AUTOGRADER=str(base), WB_GRADER_CACHE=str(args.cache))
+    # Gradescope's container may not allow user namespaces: this run forces the grader's
+    # fallback (the uid-and-rlimit sandbox without bubblewrap), so the suite covers it too.
+    env = dict(os.environ, AUTOGRADER=str(base), WB_GRADER_CACHE=str(args.cache),
+               WB_GRADER_ISOLATION="uid")
     start = time.monotonic()
     # Only the chapters this build covers (all of them in CI): the cache holds those.
     proc = subprocess.run([str(base / "run_autograder"), "--chapters",
@@ -325,6 +424,9 @@ def cmd_gradescope(args):
         c = data["extra_data"]["chapters"][first.name]
         check(c["points"] == c["max_points"] > 0,
               f"{first.name} uploaded as loose files: {c['points']}/{c['max_points']}")
+        iso = data["extra_data"].get("isolation", {}).get("name")
+        check(iso == ("uid" if os.geteuid() == 0 else "none"),
+              f"the forced fallback is what ran, and results.json says so ({iso})")
     return finish()
 
 
