@@ -89,7 +89,7 @@ def prepare(slot, to_build, configured, quiet=False):
     return {ch.name: slot.manifest(ch) for ch in to_build}
 
 
-def secure(slot, force=False):
+def secure(slot, force=False, also=()):
     """Before any student code runs: say how it is isolated and, where the instructor tree
     would be visible to it, close the tree's secret parts to other users (or refuse).
 
@@ -98,7 +98,8 @@ def secure(slot, force=False):
     user: the secret parts (slot.PUBLIC_TOP says what is not secret) lose their permissions for
     others. The owner's and the group's stay as they were, so the instructor's own use of the
     tree is unchanged; the change is kept afterwards and said once (a second run changes
-    nothing)."""
+    nothing). The folders in `also` (grade-all's submissions and results: the other students'
+    work) are closed to other users in the same way."""
     try:
         iso = sandbox.isolation()
     except RuntimeError as e:     # WB_GRADER_ISOLATION=bwrap where bubblewrap cannot run
@@ -117,7 +118,7 @@ def secure(slot, force=False):
         return
     keep = [slot.path, tempfile.gettempdir()]
     try:
-        changed = protect_tree(ROOT, keep)
+        changed = protect_tree(ROOT, keep, also)
     except OSError as e:
         raise WorkbookError(
             f"refusing to grade: the student's code would run as another user on this machine, "
@@ -125,7 +126,8 @@ def secure(slot, force=False):
             f"{ROOT}/solutions {ROOT}/tests/hidden {ROOT}/.git` (and your build folders) "
             "yourself, or install bubblewrap.")
     if changed:
-        shown = ", ".join(str(p.relative_to(ROOT)) for p in changed[:8]) + \
+        shown = ", ".join(str(p.relative_to(ROOT)) if ROOT in p.parents else str(p)
+                          for p in changed[:8]) + \
             (f" and {len(changed) - 8} more" if len(changed) > 8 else "")
         say(f"protected the instructor tree: other users (the sandbox's) can no longer read "
             f"{shown}; its owner and group keep their access (undo: chmod o+rX on them)")
@@ -260,7 +262,7 @@ def run_grade_all(args):
     results_dir.mkdir(parents=True, exist_ok=True)
     slot = Slot(args.cache, jobs=cores)
     try:
-        secure(slot)
+        secure(slot, also=[folder, results_dir])
         say(f"preparing the grading build for {len(chosen)} chapter(s) ...")
         manifests = prepare(slot, chosen, configured_for(chosen, args.cache))
         say(f"grading {len(students)} submissions, {workers} at a time ...")

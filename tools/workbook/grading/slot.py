@@ -47,7 +47,7 @@ PUBLIC_TOP = {"chapters", "tests", "plots", "data", "tools", "README.md", "CONTR
 SECRET_TESTS = ("hidden", "mutants")
 
 
-def protect_tree(root, keep=()):
+def protect_tree(root, keep=(), also=()):
     """Removes every permission of "other" users (the sandbox's throw-away uids are such
     others: no group of theirs) from the secret parts of the instructor tree `root`. The
     owner's and the group's permissions are not touched, nothing else is changed, and nothing
@@ -55,7 +55,8 @@ def protect_tree(root, keep=()):
     Folders in `keep` (the grading slot, the folder of the test boxes) stay reachable: each
     folder on the way to one keeps only the right to pass (o=x), and its other entries are
     closed. So do other grading slots found in the build folders (another grader's --cache,
-    e.g. the grader's own tests' in build/grader-cache). Returns the paths whose mode changed."""
+    e.g. the grader's own tests' in build/grader-cache). The folders in `also` (grade-all's
+    submissions and results) are closed the same way. Returns the paths whose mode changed."""
     root = Path(root).resolve()
     keep = [Path(k).resolve() for k in keep]
     for pattern in ("build*/*/launcher/sandbox.py", "build*/*/*/launcher/sandbox.py"):
@@ -83,6 +84,9 @@ def protect_tree(root, keep=()):
                 close(child)
         # else: a kept folder itself (the slot sets its own modes)
 
+    for path in also:
+        if Path(path).exists():
+            close(Path(path).resolve())
     for entry in sorted(root.iterdir()):
         if entry.name == "tests" and entry.is_dir() and not entry.is_symlink():
             for name in SECRET_TESTS:
