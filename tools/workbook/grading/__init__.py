@@ -10,23 +10,44 @@ files, or redefines functions the tests use.
 * Only the exercise files named in chapters/NN/exercises.json are taken (submission.py), as
   regular files (no symlinks), at most 256 KiB each. CMake files, headers, tests and
   given_*.cpp of a submission are never used.
-* Everything is built in a copy of the instructor tree (a "slot", slot.py). When the grader
-  runs as root, the student's files are compiled as a throw-away user id that cannot read
-  solutions/, tests/hidden/, tests/mutants/ or the build folder (sandbox.compile_main, wired in
-  as CMake's compiler launcher), so `#include "../../solutions/..."` fails and its content never
-  reaches the compiler log. Independently, every header a student object depends on must lie
-  in chapters/ or the system include folders (checks.py).
+* Everything is built in a copy of the instructor tree (a "slot", slot.py). The student's
+  compiles and test programs are isolated in two layers (sandbox.py), and the grade's summary
+  and results.json's extra_data.isolation say which ran ("bwrap+uid", "bwrap", "uid", "none"):
+  - bubblewrap, where it can create its namespaces (tried once per run with a trivial bwrap
+    as the sandbox user): the process sees only /usr, /etc and the /bin, /lib links, read-only,
+    plus what it needs. A compile sees the slot's chapters/ (read-only) and its own output
+    folder; a test sees its private folder (the program read-only, the report file writable,
+    its working folder and /tmp small tmpfs of 256 MiB). The instructor tree, the slot's
+    solutions/, hidden tests and build, other users' files, the other students' submissions
+    and the host's /tmp are not there at all. It has no network (its own network namespace:
+    only a loopback of its own, so a server on the host's 127.0.0.1 cannot be reached), its own
+    PID namespace (whatever it forks dies with it), IPC and UTS namespaces.
+  - as root, a throw-away user id per build and per test, in either case. Without bubblewrap
+    (WB_GRADER_ISOLATION=uid forces this fallback; Gradescope's container may not allow user
+    namespaces) it is the only layer: that uid cannot read solutions/, tests/hidden/,
+    tests/mutants/ or the build folder of the slot, so `#include "../../solutions/..."` fails
+    and its content never reaches the compiler log. The instructor tree itself is closed by
+    `grade` and `grade-all` before any student code runs: the parts the handout does not hold
+    (solutions/, tests/hidden, tests/mutants, .git, sim/, bench/, demo/, build folders, anything
+    unknown at the top) lose every permission of "other" users, which the sandbox uid is; the
+    owner's and the group's stay, nothing is restored afterwards (a restore would reopen the
+    tree under a grader still running), and grading slots in the build folders stay reachable.
+    grade-all closes the submissions and results folders the same way. If that cannot be done,
+    grading is refused. With bubblewrap nothing is changed (--protect-source does it anyway).
+  Independently, every header a student object depends on must lie in chapters/ or the system
+  include folders (checks.py).
 * A student object may not define a symbol that the rest of the test program defines: the
   test helpers (wb::test::near_rel returning true), GoogleTest, main, GSL's driver or libc/libm
   functions the oracles call (checks.py). Otherwise it could make the oracle agree with it.
-* Each test runs in its own process (sandbox.run_test), as a fresh user id that owns nothing
-  but that test's private folder: its working folder is a new empty directory, the test program
-  is a hard link to an execute-only copy, the environment is minimal, and limits apply to time
-  (wall clock and CPU), memory, file size, open files and processes. Afterwards every process of
-  that uid is killed, so nothing it forked survives into the next test. The slot (solutions,
-  hidden tests, the reference build) and the other chapters' programs are not readable by it;
-  nor is the instructor tree itself, provided it is not world-readable (run_autograder makes
-  it so on Gradescope; elsewhere `grade` warns and `--protect-source` does it).
+* Each test runs in its own process (TestBox.run), as a fresh user id (as root) that owns
+  nothing but that test's private folder: its working folder is a new empty directory, the test
+  program is a hard link to an execute-only copy, the environment is minimal, and limits apply
+  to time (wall clock and CPU), memory (address space), file size (64 MiB: a 10 GiB file stops
+  there), open files and processes (64 for the uid: a fork bomb stops there; without root, 64
+  more than we already run). Afterwards the process group, the PID namespace (bubblewrap) and
+  every process of that uid (as root) are killed, so nothing it forked survives into the next
+  test. The slot (solutions, hidden tests, the reference build) and the other chapters'
+  programs are not readable by it.
 * The outcome comes only from GoogleTest's JSON report, written to a random file name the
   grader chose; what the program prints is only shown, never parsed. No report = not passed
   (exit(0) at start-up passes nothing); a report that does not name the one test we asked for,
@@ -37,8 +58,17 @@ What remains possible (stated, not solved): the test harness and the student's c
 address space, so a student who deliberately forges GoogleTest's report from inside the
 process (it can read its own command line) or patches the harness in memory cannot be stopped
 by file permissions; such code is in the submitted source for anyone to read. Hidden tests run
-inside the student's process, so their failure messages can be observed by that process. When
-the grader does not run as root there is no second user: tests still run in a fresh folder
-with limits, but as you, and can read what you can read (the grader warns). Network access is
-not restricted.
+inside the student's process, so their failure messages can be observed by that process.
+
+Of the isolation (stated, not solved): under the uid fallback the network is not restricted
+(a test may connect to any port on the machine or beyond; the grader's own test shows a
+connection to 127.0.0.1 getting through), the student's code can read whatever on the machine
+is readable by any user (other clones of the workbook, /tmp, home folders), and it can fill the
+disk with many files of up to 64 MiB in its test folder until the time limit. Under bubblewrap
+the disk is bounded (a read-only box, 256 MiB tmpfs) but memory is bounded per process only
+(address space), not per test, and /etc is readable. Neither layer filters system calls
+(no seccomp), so a kernel bug reachable from an unprivileged process, or from a user
+namespace, is out of our hands. When the grader does not run as root there is no second user:
+with bubblewrap the tests still see nothing of yours; without it they run as you and can read
+what you can read (the grader warns).
 """
