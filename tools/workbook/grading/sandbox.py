@@ -221,7 +221,8 @@ def bwrap_argv(argv, ro=(), rw=(), tmpfs=(), chdir=None):
     """The bwrap command line that runs argv with only the system folders, `ro` (read-only)
     and `rw` (writable) paths (each mounted at its own path, in this order), and small tmpfs
     folders at `tmpfs`. No network, its own PID namespace, killed with its parent."""
-    args = ["bwrap", "--unshare-all", "--die-with-parent", *_system_mounts()]
+    args = [shutil.which("bwrap") or "bwrap", "--unshare-all", "--die-with-parent",
+            *_system_mounts()]
     for path in ro:
         args += ["--ro-bind", str(path), str(path)]
     for path in tmpfs:
