@@ -123,8 +123,10 @@ def write_handout(out, chosen):
               lambda rel: not re.match(r"\d\d_", rel.parts[0]) or rel.parts[0][:2] in numbers)
     if (ROOT / "data").is_dir():
         copy_tree(ROOT / "data", out / "data")
+    # Not the grader: its modules, nor its package list (bubblewrap, for grade and test).
     copy_tree(ROOT / "tools", out / "tools",
               lambda rel: not (rel.parts[:2] == ("workbook", "grading")
+                               or rel.parts == ("packages", "grader.txt")
                                or (rel.parts[0] == "workbook" and len(rel.parts) == 2
                                    and rel.parts[1] in INSTRUCTOR_MODULES)))
     cli = out / "tools" / "workbook" / "cli.py"
