@@ -59,13 +59,35 @@ class ChapterResult:
         return None
 
 
-def evaluate(chapter, build_dir, jobs):
-    """Builds and runs the student's tests of one chapter (public tests only)."""
-    target = f"test_{chapter.name}_student"
+def build_chapters(chosen, build_dir):
+    """Builds the student's test programs of `chosen` in one build (one configure, both cores
+    busy); returns {chapter name: compile error} for those that do not build. Only when that
+    build fails is each chapter built on its own, to tell whose error it is (the chapters that
+    built are then up to date, and cost nothing)."""
+    targets = [f"test_{ch.name}_student" for ch in chosen]
     try:
-        cmake_build(build_dir, targets=[target])
+        cmake_build(build_dir, targets=targets, keep_going=True)
+        return {}
     except WorkbookError as e:
-        return ChapterResult(chapter, compile_error=str(e))
+        if len(chosen) == 1:
+            return {chosen[0].name: str(e)}
+    errors = {}
+    for ch in chosen:
+        try:
+            cmake_build(build_dir, targets=[f"test_{ch.name}_student"])
+        except WorkbookError as e:
+            errors[ch.name] = str(e)
+    return errors
+
+
+def evaluate(chapter, build_dir, jobs, errors=None):
+    """Builds (unless build_chapters did, giving its `errors`) and runs the student's tests of
+    one chapter (public tests only)."""
+    target = f"test_{chapter.name}_student"
+    if errors is None:
+        errors = build_chapters([chapter], build_dir)
+    if chapter.name in errors:
+        return ChapterResult(chapter, compile_error=errors[chapter.name])
     program = Path(build_dir) / target
     tests = [t for t in runner.manifest(program) if not t.hidden]
     return ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs))
@@ -118,7 +140,9 @@ def write_report(path, results):
 
 
 def run_check(args):
-    results = [evaluate(ch, args.build_dir, args.jobs) for ch in select_chapters(args.chapters)]
+    chosen = select_chapters(args.chapters)
+    errors = build_chapters(chosen, args.build_dir)
+    results = [evaluate(ch, args.build_dir, args.jobs, errors) for ch in chosen]
     for r in results:
         print_chapter(r)
     if getattr(args, "json", None):
@@ -144,7 +168,9 @@ def bar(fraction, width=20):
 
 
 def run_status(args):
-    results = [evaluate(ch, args.build_dir, args.jobs) for ch in select_chapters([])]
+    chosen = select_chapters([])
+    errors = build_chapters(chosen, args.build_dir)
+    results = [evaluate(ch, args.build_dir, args.jobs, errors) for ch in chosen]
     say(f"\n{'chapter':<22} {'progress':<22} {'tests':>7} {'points':>8}  next exercise")
     for r in results:
         n = len(r.outcomes)

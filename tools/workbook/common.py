@@ -123,21 +123,46 @@ def ensure_packages(packages):
 
 # ---------------------------------------------------------------- build
 
+_configured = set()   # (build folder, options) this process has configured or found configured
+
+
+def cache_values(build_dir):
+    """{variable: value} of a build folder's CMakeCache.txt ({} if it has none)."""
+    values = {}
+    cache = Path(build_dir) / "CMakeCache.txt"
+    if cache.is_file():
+        for line in cache.read_text(errors="replace").splitlines():
+            if line and line[0] not in "#/" and "=" in line and ":" in line.split("=", 1)[0]:
+                key, value = line.split("=", 1)
+                values[key.split(":", 1)[0]] = value
+    return values
+
+
 def cmake_configure(build_dir=DEFAULT_BUILD, options=None):
+    """Configures a build folder once. A folder already configured with these options is left
+    alone: its build.ninja re-runs CMake by itself whenever a CMakeLists.txt or a globbed folder
+    changes, so configuring again before every build only costs time (seconds each)."""
     build_dir = Path(build_dir)
-    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
-    werror = "ON" if os.environ.get("CI", "").lower() in ("1", "true", "yes") else "OFF"
-    cache = build_dir / "CMakeCache.txt"
-    args = ["cmake", "-S", str(ROOT), "-B", str(build_dir), f"-DWB_WERROR={werror}"]
-    if not cache.exists():
-        args += generator
-    for key, value in (options or {}).items():
-        args.append(f"-D{key}={value}")
-    run_quiet(args, "configuring the build (cmake)")
+    wanted = {"WB_WERROR": "ON" if is_ci() else "OFF", **{k: str(v) for k, v in (options or {}).items()}}
+    key = (str(build_dir.resolve()), tuple(sorted(wanted.items())))
+    if key in _configured:
+        return
+    cached = cache_values(build_dir)
+    generated = (build_dir / "build.ninja").is_file() or (build_dir / "Makefile").is_file()
+    if generated and all(cached.get(k) == v for k, v in wanted.items()):
+        _configured.add(key)
+        return
+    args = ["cmake", "-S", str(ROOT), "-B", str(build_dir)]
+    if not cached and shutil.which("ninja"):
+        args += ["-G", "Ninja"]
+    args += [f"-D{k}={v}" for k, v in wanted.items()]
+    run_quiet(args, f"configuring the build in {build_dir} (cmake)")
+    _configured.add(key)
 
 
 def cmake_build(build_dir=DEFAULT_BUILD, targets=None, options=None, keep_going=False):
-    """Configures if needed and builds `targets` (all when None). Raises with the log on error."""
+    """Configures if needed and builds `targets` (all when None), showing its progress.
+    Raises with the log on error."""
     cmake_configure(build_dir, options)
     jobs = str(os.cpu_count() or 2)
     args = ["cmake", "--build", str(build_dir), "-j", jobs]
@@ -145,7 +170,9 @@ def cmake_build(build_dir=DEFAULT_BUILD, targets=None, options=None, keep_going=
         args += ["--target", *targets]
     if keep_going:
         args += ["--", "-k", "0"] if (Path(build_dir) / "build.ninja").exists() else ["--", "-k"]
-    run_quiet(args, "building " + (" ".join(targets) if targets else "everything"))
+    what = "building " + (" ".join(targets) if len(targets or []) <= 3 else
+                          f"{len(targets)} targets") if targets else "building everything"
+    run_with_progress(args, what)
 
 
 def run_quiet(args, what):
@@ -155,6 +182,81 @@ def run_quiet(args, what):
         log = (result.stdout + result.stderr).strip().splitlines()
         raise WorkbookError(f"{what} failed:\n" + "\n".join(log[-60:]))
     return result
+
+
+class Progress:
+    """A build's progress from ninja's "[done/total]" lines: a bar redrawn in place on a
+    terminal; without one (CI logs) a line when a minute has passed, and one at the end."""
+
+    def __init__(self, what, stream=None, interval=60.0):
+        import time
+        self.what, self.stream, self.interval = what, stream or sys.stdout, interval
+        self.tty = self.stream.isatty() and not is_ci()
+        self.start = self.last = time.monotonic()
+        self.done = self.total = 0
+        self.drawn = False
+
+    def _elapsed(self, now):
+        seconds = int(now - self.start)
+        return f"{seconds // 60}:{seconds % 60:02d}"
+
+    def line(self, text):
+        import re
+        import time
+        m = re.match(r"\[(\d+)/(\d+)\]", text)
+        if not m:
+            return
+        self.done, self.total = int(m.group(1)), int(m.group(2))
+        now = time.monotonic()
+        if self.tty:
+            width = 30
+            filled = int(width * self.done / self.total) if self.total else 0
+            self.stream.write(f"\r  [{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total}"
+                              f" steps  {self._elapsed(now)}  ")
+            self.stream.flush()
+            self.drawn = True
+        elif now - self.last >= self.interval:
+            self.last = now
+            say(f"  ... {self.done}/{self.total} build steps done ({self._elapsed(now)} elapsed)")
+
+    def finish(self, ok):
+        import time
+        now = time.monotonic()
+        if self.drawn:
+            self.stream.write("\n")
+            self.stream.flush()
+        if self.total and (ok or not self.tty):
+            say(f"  {self.what}: {self.done}/{self.total} steps in {self._elapsed(now)}"
+                + ("" if ok else ", failed"))
+
+
+def build_log(args, what, env=None):
+    """Runs a build command with its progress shown (Progress); returns (exit code, log)."""
+    say(f"  {what} ...")
+    progress = Progress(what)
+    log = []
+    with subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          errors="replace", env=dict(env or os.environ, NINJA_STATUS="[%f/%t] ")) as proc:
+        for text in proc.stdout:
+            log.append(text.rstrip("\n"))
+            progress.line(text)
+    progress.finish(proc.returncode == 0)
+    return proc.returncode, log
+
+
+def without_progress(log):
+    """A build log without the progress lines of the steps that worked."""
+    return [l for l in log if not (l.startswith("[") and "/" in l.split("]")[0]
+                                   and " -o " not in l and "FAILED" not in l)]
+
+
+def run_with_progress(args, what):
+    """Runs a build command, showing its progress; raises WorkbookError with the end of the
+    log (the compiler's messages) when it fails."""
+    code, log = build_log(args, what)
+    if code != 0:
+        raise WorkbookError(f"{what} failed:\n" + "\n".join(without_progress(log)[-60:]))
+    return "\n".join(log)
 
 
 def exe(build_dir, name):
