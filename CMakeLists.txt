@@ -28,6 +28,24 @@ option(WB_MUTANTS "Build the mutant test executables (for ./workbook verify)" ON
 set(WB_CHAPTER_FILTER "" CACHE STRING
     "Regular expression: configure only the chapters whose folder name matches (all if empty)")
 
+# ccache, when installed, keeps every compile's result: a second build of the same sources
+# (another clone, a fresh build folder, `./workbook test` again) takes seconds. Paths inside the
+# tree are hashed relative to it (base_dir), so a clone elsewhere hits the same entries. A
+# launcher given on the command line (the grading build's sandbox) wins.
+option(WB_CCACHE "Compile through ccache when it is installed" ON)
+if(WB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(WB_CCACHE_PROGRAM ccache)
+  if(WB_CCACHE_PROGRAM)
+    # (the sloppiness lets ccache cache the compiles that use a precompiled header)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+        CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime
+        ${WB_CCACHE_PROGRAM})
+  endif()
+endif()
+# Precompiled Eigen (and GoogleTest) headers for the instructor's side: the reference, the
+# tests, the mutants. Never for the student's files, which compile exactly as when graded.
+option(WB_PCH "Precompile the Eigen and GoogleTest headers of the reference, tests and mutants" ON)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(GTest REQUIRED)
@@ -57,6 +75,31 @@ add_library(wb_common STATIC ${WB_COMMON_SOURCES})
 target_include_directories(wb_common PUBLIC ${CMAKE_SOURCE_DIR}/chapters/common)
 target_link_libraries(wb_common PUBLIC Eigen3::Eigen PRIVATE wb_warnings
                       tinyobjloader::tinyobjloader_double)
+# The precompiled Eigen headers live in targets of their own, one per set of flags (GCC ignores
+# a precompiled header made with other macros: wb_common has tinyobjloader's, and -Wpedantic
+# changes one): wb_pch_eigen for the reference, wb_pch_eigen_lenient for the mutants.
+if(WB_PCH)
+  set(pch_source ${CMAKE_BINARY_DIR}/wb_pch_eigen.cpp)
+  if(NOT EXISTS ${pch_source})
+    file(WRITE ${pch_source} "// the precompiled Eigen headers' own translation unit\n")
+  endif()
+  foreach(flavour "" _lenient)
+    add_library(wb_pch_eigen${flavour} OBJECT ${pch_source})
+    target_link_libraries(wb_pch_eigen${flavour} PRIVATE Eigen3::Eigen)
+    target_precompile_headers(wb_pch_eigen${flavour} PRIVATE <Eigen/Core> <Eigen/Sparse> <vector>
+                              <string>)
+  endforeach()
+  target_link_libraries(wb_pch_eigen PRIVATE wb_warnings)
+  target_link_libraries(wb_pch_eigen_lenient PRIVATE wb_student_warnings)
+endif()
+# wb_reuse_pch(<target> <from>): <target> compiles with <from>'s precompiled headers.
+# A header that cannot be used is a warning, never an error: the compile then reads the headers.
+function(wb_reuse_pch target from)
+  if(WB_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${from})
+    target_compile_options(${target} PRIVATE -Wno-error=invalid-pch)
+  endif()
+endfunction()
 
 # The chapters, in order. Every chapter's header directory is visible to every target.
 file(GLOB WB_CHAPTER_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
@@ -107,6 +150,7 @@ foreach(ch ${WB_CHAPTERS})
   if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions/${ch})
     add_library(wb_${ch}_reference STATIC ${ref_src})
     target_link_libraries(wb_${ch}_reference PUBLIC wb_common PRIVATE wb_warnings)
+    wb_reuse_pch(wb_${ch}_reference wb_pch_eigen)
     set(modes reference student)
   else()
     # The student handout has no solutions/: later chapters link the student's own code.
@@ -122,6 +166,7 @@ foreach(ch ${WB_CHAPTERS})
   endif()
   add_library(wb_${ch}_tests OBJECT ${test_src})
   target_link_libraries(wb_${ch}_tests PUBLIC wb_test_support PRIVATE wb_warnings)
+  wb_reuse_pch(wb_${ch}_tests wb_test_support)
 
   foreach(mode ${modes})
     wb_chapter_libraries(${ch} ${mode} libs)
@@ -144,6 +189,7 @@ foreach(ch ${WB_CHAPTERS})
       add_executable(mutant_${ch}_${mname} ${mutant} $<TARGET_OBJECTS:wb_${ch}_tests>)
       target_link_libraries(mutant_${ch}_${mname} PRIVATE ${libs} wb_test_support
                             GTest::gtest_main wb_student_warnings)
+      wb_reuse_pch(mutant_${ch}_${mname} wb_pch_eigen_lenient)
       set_target_properties(mutant_${ch}_${mname} PROPERTIES
                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/mutants)
     endforeach()
@@ -157,6 +203,7 @@ if(given_src AND WB_CHAPTER_FILTER STREQUAL "")
   wb_all_libraries(reference libs)
   add_executable(test_given ${given_src})
   target_link_libraries(test_given PRIVATE ${libs} wb_test_support GTest::gtest_main wb_warnings)
+  wb_reuse_pch(test_given wb_test_support)
   gtest_discover_tests(test_given TEST_PREFIX "given." DISCOVERY_MODE PRE_TEST
                        PROPERTIES LABELS "given" TIMEOUT 120)
 endif()
@@ -176,11 +223,13 @@ if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions)
   add_test(NAME workbook.verify
            COMMAND python3 ${WB_TOOL} verify --build-dir ${CMAKE_BINARY_DIR} --no-build
                    --json ${CMAKE_BINARY_DIR}/verify.json)
-  set_tests_properties(workbook.verify PROPERTIES LABELS "verify" TIMEOUT 1200)
+  # COST (seconds, roughly): on a fresh clone ctest has no timings yet and starts the tests in
+  # decreasing COST, so the long ones start first and the short ones fill the other core.
+  set_tests_properties(workbook.verify PROPERTIES LABELS "verify" TIMEOUT 1200 COST 150)
   add_test(NAME workbook.figures
            COMMAND python3 ${WB_TOOL} figures --build-dir ${CMAKE_BINARY_DIR} --no-build
                    --out ${CMAKE_BINARY_DIR}/figures-check --require-all)
-  set_tests_properties(workbook.figures PROPERTIES LABELS "figures" TIMEOUT 600)
+  set_tests_properties(workbook.figures PROPERTIES LABELS "figures" TIMEOUT 600 COST 40)
 endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/tools/CMakeLists.txt)
   add_subdirectory(tests/tools)
