@@ -7,5 +7,6 @@
 # in tools/packages/demo.txt.
 add_test(NAME demo.browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/run.sh --out ${CMAKE_BINARY_DIR}/demo)
-# PROCESSORS 2: it compiles and then measures steps/s, so it gets the machine's two cores.
-set_tests_properties(demo.browser PROPERTIES LABELS "demo" TIMEOUT 1200 PROCESSORS 2)
+# It compiles one file at a time and then reports steps/s (a MEASURED line, not a check), so it
+# takes one core: another test runs beside it. COST: it is among the longest, start it first.
+set_tests_properties(demo.browser PROPERTIES LABELS "demo" TIMEOUT 1200 COST 290)

@@ -22,11 +22,15 @@ else()
   set(grader_env "WB_CHAPTER_FILTER=${WB_CHAPTER_FILTER}")
 endif()
 
+# COST: the seconds a test takes, roughly (ctest starts the costly ones first; see ../../CMakeLists.txt).
 function(wb_grader_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "ARGS;SETUP;REQUIRES" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "ARGS;SETUP;REQUIRES" ${ARGN})
   add_test(NAME grader.${name} COMMAND python3 ${grader_tests} ${T_ARGS})
   set_tests_properties(grader.${name} PROPERTIES LABELS "grader" TIMEOUT ${T_TIMEOUT}
                        ENVIRONMENT "${grader_env}")
+  if(T_COST)
+    set_tests_properties(grader.${name} PROPERTIES COST ${T_COST})
+  endif()
   if(T_SETUP)
     set_tests_properties(grader.${name} PROPERTIES FIXTURES_SETUP "${T_SETUP}")
   endif()
@@ -36,12 +40,13 @@ function(wb_grader_test name)
 endfunction()
 
 # The reference side of every chapter, built once into the cache.
-wb_grader_test(prepare ARGS prepare --cache ${grader_cache} TIMEOUT 1800 SETUP grader_cache)
+wb_grader_test(prepare ARGS prepare --cache ${grader_cache} TIMEOUT 1800 SETUP grader_cache
+               COST 250)
 
 # Hardening: every submissions/CASE graded at once (builds take turns in the cache), then one
 # check per case.
 wb_grader_test(hardening ARGS hardening --cache ${grader_cache} --out ${grader_out}/hardening
-               TIMEOUT 900 REQUIRES grader_cache SETUP grader_hardening)
+               TIMEOUT 900 REQUIRES grader_cache SETUP grader_hardening COST 100)
 file(GLOB cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/submissions/*)
 foreach(case ${cases})
   if(IS_DIRECTORY ${case})
@@ -52,16 +57,18 @@ foreach(case ${cases})
 endforeach()
 
 wb_grader_test(full_marks ARGS full --cache ${grader_cache} --out ${grader_out}/full
-               TIMEOUT 1800 REQUIRES grader_cache)
+               TIMEOUT 1800 REQUIRES grader_cache COST 60)
 wb_grader_test(zero ARGS zero --cache ${grader_cache} --out ${grader_out}/zero
                TIMEOUT 900 REQUIRES grader_cache)
 wb_grader_test(gradescope ARGS gradescope --cache ${grader_cache} --out ${grader_out}/gradescope
                TIMEOUT 900 REQUIRES grader_cache)
-wb_grader_test(release ARGS release --out ${grader_out}/release TIMEOUT 1800 SETUP grader_handout)
+wb_grader_test(release ARGS release --out ${grader_out}/release TIMEOUT 1800 SETUP grader_handout
+               COST 150)
 wb_grader_test(student_commands ARGS student --out ${grader_out}/student TIMEOUT 600
                REQUIRES grader_handout)
 
 add_test(NAME workbook.sanitize
          COMMAND python3 ${WB_TOOL} sanitize --build-dir ${CMAKE_BINARY_DIR}-asan
                  --chapter-filter "${WB_CHAPTER_FILTER}")
-set_tests_properties(workbook.sanitize PROPERTIES LABELS "sanitize" TIMEOUT 3000)
+# The longest of all (a build of its own, then every test under the sanitizers): it starts first.
+set_tests_properties(workbook.sanitize PROPERTIES LABELS "sanitize" TIMEOUT 3000 COST 400)
