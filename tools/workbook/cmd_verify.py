@@ -89,8 +89,10 @@ def skeleton_is_untouched():
 
 def run(args):
     chosen = select_chapters(args.chapters)
-    if not args.no_build:
-        cmake_build(args.build_dir)
+    if not args.no_build:   # only the programs verify runs: the two suites and the mutants
+        cmake_build(args.build_dir, targets=[t for ch in chosen for t in
+                                             [f"test_{ch.name}_reference", f"test_{ch.name}_student"]
+                                             + [mutant_program(ch, m) for m in mutant_files(ch)]])
     if not skeleton_is_untouched():
         say("warning: chapters/ has local changes; verify treats it as the untouched skeleton")
     report, ok = {}, True

@@ -27,7 +27,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ..common import ROOT, WorkbookError
+from ..common import ROOT, WorkbookError, build_log, cache_values, without_progress
 from . import sandbox
 
 # sim/ and tests/sim/ belong to the benchmarks: only bench/CMakeLists.txt adds them, and the
@@ -154,12 +154,16 @@ class Slot:
                 f"-DWB_CHAPTER_FILTER={chapter_filter(configured_chapters)}",
                 "-DWB_MUTANTS=OFF", "-DWB_WERROR=OFF", "-DWB_SANITIZE=OFF",
                 "-DCMAKE_BUILD_TYPE=Release", f"-DCMAKE_CXX_COMPILER_LAUNCHER={launcher}"]
-        self._run(args, "configuring the grading build")
+        # Configured once: a kept build re-runs CMake by itself when a CMakeLists.txt changes.
+        cached = cache_values(self.build)
+        if not (self.build / "build.ninja").is_file() or any(
+                cached.get(a[2:].split("=", 1)[0]) != a.split("=", 1)[1] for a in args if a.startswith("-D")):
+            self._run(args, "configuring the grading build")
         os.chmod(self.build, 0o700)
         targets = [f"test_{ch.name}_reference" for ch in chapters]
         say(f"  building the reference side ({len(targets)} chapter(s)) in {self.path} ...")
         self._run(["ninja", "-C", str(self.build), "-j", str(self.jobs), *targets],
-                  "building the tests against the reference")
+                  "building the tests against the reference", progress=True)
 
     def protect(self):
         if not sandbox.ISOLATED:
@@ -175,9 +179,13 @@ class Slot:
         if self.build.exists():
             os.chmod(self.build, 0o700)
 
-    def _run(self, args, what):
-        result = subprocess.run(args, capture_output=True, text=True,
-                                env=dict(os.environ, **{sandbox.SANDBOX_ENV: ""}))
+    def _run(self, args, what, progress=False):
+        env = dict(os.environ, **{sandbox.SANDBOX_ENV: ""})
+        if progress:   # a long build: its progress shown (common.Progress)
+            code, log = build_log(args, what, env)
+            result = subprocess.CompletedProcess(args, code, "\n".join(without_progress(log)), "")
+        else:
+            result = subprocess.run(args, capture_output=True, text=True, env=env)
         if result.returncode != 0:
             log = (result.stdout + result.stderr).strip().splitlines()
             raise WorkbookError(f"{what} failed (this is a problem of the instructor tree, not "
