@@ -1,5 +1,6 @@
 """`bench`: builds and runs the benchmarks (bench/*.cpp), draws their plots (bench/*.gp) and
-writes the tables into one Markdown file, bench/out/summary.md.
+writes the tables into one Markdown file, bench/out/summary.md. `--first-hour` times a
+student's first hour and the grading on a fresh clone instead (first_hour.py).
 
 The programs time their cases side by side in interleaved rounds and keep the minimum (the
 machine is shared); --quick is the smoke test CI runs (under two minutes): coarse sweeps, few
@@ -12,6 +13,7 @@ import subprocess
 import time
 from pathlib import Path
 
+from . import first_hour
 from .common import DEFAULT_BUILD, ROOT, WorkbookError, cmake_build, say
 
 WP_PROBLEMS = {
@@ -49,6 +51,7 @@ def register(sub):
     p.add_argument("--no-build", action="store_true", help="use what is already built")
     p.add_argument("--check", action="store_true",
                    help="fail unless every CSV and plot was written and is not empty (ctest bench.quick)")
+    first_hour.register_options(p)
     p.set_defaults(func=run)
 
 
@@ -123,6 +126,8 @@ def machine():
 
 
 def run(args):
+    if args.first_hour:
+        return first_hour.run(args)
     names = [b[0] for b in BENCHMARKS]
     unknown = [n for n in args.only if n not in names]
     if unknown:
