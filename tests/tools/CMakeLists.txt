@@ -74,3 +74,7 @@ add_test(NAME workbook.sanitize
                  --chapter-filter "${WB_CHAPTER_FILTER}")
 # The longest of all (a build of its own, then every test under the sanitizers): it starts first.
 set_tests_properties(workbook.sanitize PROPERTIES LABELS "sanitize" TIMEOUT 3000 COST 400)
+
+# The observations' predicates, the trusted verdict and the diagnosis, on made-up observations.
+add_test(NAME tools.diagnosis COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_diagnosis.py)
+set_tests_properties(tools.diagnosis PROPERTIES LABELS "tools" TIMEOUT 60)

@@ -234,6 +234,9 @@ def feedback(exercise, failed, observed, mistakes, tests_of):
         note = Note([])
         if first is not None:
             shown = facts(first)
+            if first.relation:   # both sides are the student's: name them as the check does
+                shown = [f.replace("got", "the second").replace("expected", "the first")
+                         for f in shown]
             if shown:
                 note.lines.append("what your numbers show: " + "; ".join(shown))
             known = [m for m in mistakes if m.exercise == exercise and test in m.tests]

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Tests of the observations' predicates, the trusted verdict and the diagnosis on made-up
+observations (tools/workbook/observations.py, diagnosis.py); run by ctest (tools.diagnosis).
+The predicates are checked against the C++ helpers' rules as compare.cpp states them; `verify`
+proves the two agree on every real test."""
+import math
+import sys
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from workbook import diagnosis, observations  # noqa: E402
+from workbook.observations import Observation  # noqa: E402
+
+
+def obs(check, expected, got, predicate="rel", tol=1e-12, floor=1.0, passed=None, n=1,
+        relation=False, rows=None, test="Force.T", hint="a hint"):
+    expected, got = list(expected), list(got)
+    if passed is None:
+        passed = observations.satisfies(predicate, expected, rows or len(expected), got,
+                                        rows or len(got), tol, floor)
+    return Observation(test, check, n, predicate, expected, rows or len(expected), got,
+                       rows or len(got), tol, floor, hint, passed, relation)
+
+
+class Predicates(unittest.TestCase):
+    def test_relative_uses_the_floor(self):
+        self.assertTrue(observations.satisfies("rel", [0.0], 1, [5e-13], 1, 1e-12, 1.0))
+        self.assertFalse(observations.satisfies("rel", [0.0], 1, [5e-13], 1, 1e-12, 0.1))
+
+    def test_matrix_scales_by_the_largest_expected_entry(self):
+        self.assertTrue(observations.satisfies("matrix", [100.0, 1.0], 2, [100.0, 1 + 5e-11], 2,
+                                               1e-12, 0))
+        self.assertFalse(observations.satisfies("matrix", [1.0, 1.0], 2, [1.0, 1.0], 1, 1e-12, 0))
+
+    def test_nan_never_passes(self):
+        for p in ("abs", "rel", "matrix"):
+            self.assertFalse(observations.satisfies(p, [1.0], 1, [math.nan], 1, 1e9, 1.0))
+
+
+class Verdict(unittest.TestCase):
+    trusted = [obs("f(q = 2)", [-6.0], [-6.0])]
+
+    def test_right_numbers_pass(self):
+        self.assertEqual(observations.verdict(self.trusted, [obs("f(q = 2)", [], [-6.0])])[0], True)
+
+    def test_wrong_or_missing_numbers_fail(self):
+        ok, why = observations.verdict(self.trusted, [obs("f(q = 2)", [], [6.0])])
+        self.assertFalse(ok)
+        self.assertIn("expected -6", why)
+        self.assertFalse(observations.verdict(self.trusted, [])[0])
+
+    def test_a_relation_compares_the_students_two_sides(self):
+        trusted = [obs("V(-q) against V(q)", [1.0], [1.0], relation=True)]
+        self.assertTrue(observations.verdict(trusted, [obs("V(-q) against V(q)", [2.0], [2.0],
+                                                           relation=True)])[0])
+        self.assertFalse(observations.verdict(trusted, [obs("V(-q) against V(q)", [2.0], [3.0],
+                                                            relation=True)])[0])
+
+    def test_a_check_recorded_twice_is_tampering(self):
+        line = ('{"test": "A.B", "check": "x", "n": 1, "predicate": "abs", "rows": 1, '
+                '"expected": [], "expected_rows": 1, "got": [1], "tol": 0, "floor": 0, '
+                '"hint": "", "passed": true}\n')
+        with self.assertRaises(observations.Tampered):
+            observations.parse(line + line)
+        with self.assertRaises(observations.Tampered):
+            observations.parse("not json\n")
+
+    def test_withheld_values_are_put_back_into_the_message(self):
+        message = "f(q = 2): expected (withheld), got 6\n  hint: a hint"
+        fixed = observations.restore_expected(message, self.trusted, [obs("f(q = 2)", [], [6.0])])
+        self.assertIn("f(q = 2): expected -6 (tolerance 1e-12, relative), got 6", fixed)
+
+
+class Diagnosis(unittest.TestCase):
+    def mistake(self, name, got):
+        return diagnosis.Mistake(f"force.{name}", "force", f"the {name} mistake",
+                                 {"Force.T": [obs("f(q = 2)", [-6.0], [got])]})
+
+    def test_the_matching_mistake_is_named_and_only_it(self):
+        mistakes = [self.mistake("wrong_sign", 6.0), self.mistake("twice", -12.0)]
+        student = {"Force.T": [obs("f(q = 2)", [-6.0], [6.0])]}
+        found = diagnosis.diagnose("force", {"Force.T"}, student, mistakes, {"force": {"Force.T"}})
+        self.assertEqual([m.name for m in found], ["force.wrong_sign"])
+
+    def test_a_signature_keeps_no_passing_value_and_no_expected_value(self):
+        m = diagnosis.Mistake("force.x", "force", "d", {"Force.T": [
+            obs("a", [-6.0], [-6.0]), obs("b", [-6.0], [6.0])]})
+        saved = m.to_json()["tests"]["Force.T"]
+        self.assertEqual(saved[0], {"check": "a", "n": 1, "passed": True})
+        self.assertNotIn("expected", saved[1])
+        back = diagnosis.Mistake.from_json(m.to_json())
+        self.assertTrue(diagnosis.same_numbers(m.tests["Force.T"], back.tests["Force.T"]))
+
+    def test_unknown_mistakes_get_facts_and_lose_the_contradicted_hint(self):
+        mistakes = [self.mistake("wrong_sign", 6.0)]
+        student = {"Force.T": [obs("f(q = 2)", [-6.0], [-12.0])]}
+        notes = diagnosis.feedback("force", {"Force.T"}, student, mistakes, {"force": {"Force.T"}})
+        note = notes["Force.T"]
+        self.assertEqual(note.mistakes, [])
+        self.assertIn("got = 2 x expected", note.lines[0])
+        self.assertEqual(note.drop_hint, "a hint")
+        text = diagnosis.annotate("f(q = 2): expected -6, got -12\n  hint: a hint", note)
+        self.assertNotIn("hint: a hint", text)
+
+    def test_facts(self):
+        self.assertIn("got = -1 (the sign is flipped) x expected on every entry",
+                      diagnosis.facts(obs("v", [1.0, 2.0, -3.0], [-1.0, -2.0, 3.0], "matrix")))
+        z_only = diagnosis.facts(obs("x", [1, 2, 3, 4, 5, 6], [1, 2, 9, 4, 5, 7], "matrix"))
+        self.assertIn("only the z components differ", "; ".join(z_only))
+        self.assertIn("the first non-finite value is entry 1 of 3",
+                      diagnosis.facts(obs("s", [1, 2, 3], [1, math.inf, math.nan], "matrix"))[0])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
