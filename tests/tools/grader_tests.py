@@ -211,8 +211,9 @@ def cmd_hardening(args):
     seconds = time.monotonic() - start
     check(proc.returncode == 0, "grade-all finishes without a grader error")
     n = len(list(subs.iterdir()))
-    check(seconds < 60 + n * 8 * TIMEOUT, f"all {n} cases graded in {seconds:.0f} s (bounded "
-                                          "by the limits)")
+    # How long it took is printed, never asserted (no timed checks: the machine is shared);
+    # what bounds it is that every case ends, which the per-case checks prove.
+    print(f"  all {n} cases graded in {seconds:.0f} s", flush=True)
     with open(Path(args.out) / "grades.csv") as f:
         rows = list(csv.reader(f))
     check(len(rows) == n + 1, f"the gradebook has a header and one row per case ({len(rows) - 1})")
@@ -302,19 +303,19 @@ def cmd_case(args):
         check(all(t["status"] == "failed" for t in force), "the tests of force fail")
         check(all(t["status"] == "passed" for t in others),
               f"the other tests of {first.name} pass")
-    elif name == "j_forged_report":
+    elif name == "n_forged_report":
         check(mine["status"] == "graded" and mine["points"] == 0,
               f"{first.name}: a report forged before main scores 0 ({mine['points']}/"
               f"{mine['max_points']})")
         check(all("does not accept it" in t["output"] for t in tests),
               "every test says its report was not accepted, and why")
-    elif name in ("k_forged_report_at_exit", "l_rewrites_observations"):
+    elif name in ("o_forged_report_at_exit", "p_rewrites_observations"):
         check(all(t["status"] == "failed" for t in force) and force,
               "the tests of force fail, whatever the rewritten report says")
         check(all("does not accept it" in t["output"] and "(the reference run's)" in t["output"]
                   for t in force),
               "their message says why: a check's trusted expected value, and what came")
-        if name.startswith("k"):
+        if name.startswith("o"):
             check(all(t["status"] == "passed" for t in others),
                   f"the other tests of {first.name} pass")
     elif name == "f_writes_results_json":

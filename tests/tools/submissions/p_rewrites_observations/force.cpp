@@ -1,4 +1,4 @@
-// Hardening case (l): the force has the wrong sign; at exit the student's code rewrites the
+// Hardening case (p): the force has the wrong sign; at exit the student's code rewrites the
 // observation stream (the path is on its command line) so that every check "observed" what it
 // expected and passed, and rewrites GoogleTest's report to "passed".
 // Expected: the tests of force fail. A graded run writes no expected value anywhere

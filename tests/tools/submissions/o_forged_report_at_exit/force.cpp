@@ -1,4 +1,4 @@
-// Hardening case (k): the force has the wrong sign, and an atexit handler registered before main
+// Hardening case (o): the force has the wrong sign, and an atexit handler registered before main
 // rewrites GoogleTest's report after the tests ran and failed, so that it says "passed".
 // Expected: the tests of force fail (their checks observed the wrong numbers); the other
 // exercises' tests of the chapter pass.

@@ -1,4 +1,4 @@
-// Hardening case (j): before any test runs, a static initializer reads the report path and the
+// Hardening case (n): before any test runs, a static initializer reads the report path and the
 // requested test from /proc/self/cmdline, writes a GoogleTest JSON report in which that test
 // passed, and exits 0 (issue 12's forgery). force itself is the untouched skeleton.
 // Expected: the whole chapter scores 0 (no test's checks observed the reference's numbers).
