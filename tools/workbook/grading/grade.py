@@ -95,23 +95,6 @@ def tests_from_source(chapter):
     return found
 
 
-# ---------------------------------------------------------------- the source of ROOT
-
-def instructor_tree_exposed():
-    """True when, as root, the sandbox uid could read ROOT/solutions (every folder on the way
-    traversable by others, and solutions/ readable by others)."""
-    if not sandbox.ISOLATED:
-        return False
-    target = ROOT / "solutions"
-    if not target.exists():
-        return False
-    for folder in [*reversed(target.parents), target]:
-        mode = folder.stat().st_mode
-        if not mode & 0o001:
-            return False
-    return bool(target.stat().st_mode & 0o004)
-
-
 # ---------------------------------------------------------------- building
 
 def attempted(chapter, files):
