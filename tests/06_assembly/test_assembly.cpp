@@ -7,6 +7,7 @@
 #include "dense_assembly.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -34,7 +36,9 @@ std::vector<Case> cases() {
 
 const char* kStiffnessHint =
     "K_j = -d2V_j/dq_j^2 (minus chapter 5's Hessian); its block (r, c) goes to the block rows "
-    "and columns of vertices (a, b)[r] and (a, b)[c], i.e. entry 3 v + d";
+    "and columns of vertices (a, b)[r] and (a, b)[c], i.e. entry 3 v + d (b need not be a + 1); "
+    "the (b, a) block goes in as well as the (a, b) one, and the entries of springs that share a "
+    "vertex add up (setFromTriplets sums duplicates, an assignment to coeffRef overwrites)";
 
 }  // namespace
 
@@ -42,6 +46,9 @@ WB_TEST(MassMatrix, IsBlockDiagonalWithMassTimesIdentityPerVertex, 2, "mass_matr
   Eigen::VectorXd m(4);
   m << 0.2, 1.5, 0.35, 3.0;
   const Eigen::SparseMatrix<double> M = wb::mass_matrix(m);
+  EXPECT_TRUE(same_answer_twice("M for m = (0.2, 1.5, 0.35, 3), called twice",
+                                Eigen::MatrixXd(wb::mass_matrix(m)),
+                                Eigen::MatrixXd(wb::mass_matrix(m))));
   ASSERT_EQ(M.rows(), 12) << "M must be 3n x 3n = 12 x 12 for n = 4 vertices";
   ASSERT_EQ(M.cols(), 12) << "M must be 3n x 3n = 12 x 12 for n = 4 vertices";
   Eigen::VectorXd diagonal(12);
@@ -64,12 +71,19 @@ WB_TEST(MassMatrix, GivesTheKineticEnergyHalfVTransposeMV, 1, "mass_matrix") {
 
 WB_TEST(AssembleForces, EqualsTheDenseSumOfSelectionTransposeTimesSpringForce, 3,
         "assemble_forces") {
+  {
+    const Case c = cases()[0];
+    const Eigen::VectorXd first = wb::assemble_forces(c.q, c.mesh.E, c.mesh.l0, c.mesh.k);
+    const Eigen::VectorXd second = wb::assemble_forces(c.q, c.mesh.E, c.mesh.l0, c.mesh.k);
+    EXPECT_TRUE(same_answer_twice("f on the " + c.name + ", assembled twice", first, second));
+  }
   for (const auto& c : cases())
     EXPECT_TRUE(matrices_near("f = sum_j E_j^T f_j on the " + c.name,
                               wb::test::dense_forces(c.q, c.mesh),
                               wb::assemble_forces(c.q, c.mesh.E, c.mesh.l0, c.mesh.k), 1e-12,
                               "f_j = -dV_j/dq_j (minus chapter 5's gradient); its x_a half "
-                              "adds to entries 3a..3a+2, its x_b half to 3b..3b+2"));
+                              "adds to entries 3a..3a+2, its x_b half to 3b..3b+2, both ADDED "
+                              "as they are (f_j's two halves already point opposite ways)"));
 }
 
 WB_TEST(AssembleForces, IsMinusTheGradientOfTheTotalSpringEnergy, 2, "assemble_forces") {
@@ -99,6 +113,12 @@ WB_TEST(AssembleForces, SumToZeroAndVanishAtRest, 1, "assemble_forces") {
 }
 
 WB_TEST(AssembleStiffness, EqualsTheDenseSumOfSelectionMatrixProducts, 3, "assemble_stiffness") {
+  {
+    const Case c = cases()[0];
+    const Eigen::MatrixXd first(wb::assemble_stiffness(c.q, c.mesh.E, c.mesh.l0, c.mesh.k));
+    const Eigen::MatrixXd second(wb::assemble_stiffness(c.q, c.mesh.E, c.mesh.l0, c.mesh.k));
+    EXPECT_TRUE(same_answer_twice("K on the " + c.name + ", assembled twice", first, second));
+  }
   for (const auto& c : cases()) {
     const Eigen::SparseMatrix<double> K =
         wb::assemble_stiffness(c.q, c.mesh.E, c.mesh.l0, c.mesh.k);

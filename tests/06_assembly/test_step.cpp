@@ -6,6 +6,7 @@
 #include "compare.h"
 #include "dense_assembly.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "gsl_reference.h"
 
 #include <cmath>
@@ -14,6 +15,7 @@
 using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -78,6 +80,10 @@ WB_TEST(LinearlyImplicitStep, SolvesItsLinearSystemAndMovesWithTheNewVelocity, 2
   const Eigen::MatrixXd M = dense_mass(cloth), K = wb::test::dense_stiffness(q, cloth);
   const double dt = 0.04;
   const wb::MeshState next = wb::linearly_implicit_step(q, v, sparse(M), sparse(K), f, dt);
+  const wb::MeshState again = wb::linearly_implicit_step(q, v, sparse(M), sparse(K), f, dt);
+  EXPECT_TRUE(same_answer_twice("v+ of the same step (4 x 3 cloth, dt = 0.04), taken twice",
+                                next.v, again.v));
+  EXPECT_TRUE(same_answer_twice("q+ of the same step, taken twice", next.q, again.q));
   ASSERT_EQ(next.v.size(), q.size());
   ASSERT_EQ(next.q.size(), q.size());
   EXPECT_TRUE(matrices_near("residual (M - dt^2 K) v+ - (M v + dt f), 4 x 3 cloth, dt = 0.04",
