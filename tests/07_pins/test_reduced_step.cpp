@@ -7,6 +7,7 @@
 #include "graded.h"
 #include "pins.h"
 #include "pins_in_test.h"
+#include "same_answer.h"
 #include "wb/scene.h"
 
 #include <Eigen/Dense>
@@ -16,6 +17,7 @@
 
 using wb::test::fmt;
 using wb::test::matrices_near;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -67,6 +69,11 @@ WB_TEST(ReducedStep, EqualsTheFullSystemWithPinnedRowsAndColumnsRemoved, 3, "red
 
   const wb::MeshState next =
       wb::reduced_step(q, v, M, K, f, wb::test::selection_in_test(n, pinned), dt);
+  const wb::MeshState again =
+      wb::reduced_step(q, v, M, K, f, wb::test::selection_in_test(n, pinned), dt);
+  EXPECT_TRUE(same_answer_twice("v+ of the same reduced step (4 x 3 cloth), taken twice", next.v,
+                                again.v));
+  EXPECT_TRUE(same_answer_twice("q+ of the same reduced step, taken twice", next.q, again.q));
   ASSERT_EQ(next.v.size(), 3 * n) << "reduced_step returns the FULL state (3n-vectors)";
   ASSERT_EQ(next.q.size(), 3 * n) << "reduced_step returns the FULL state (3n-vectors)";
   EXPECT_TRUE(matrices_near("v+ against the full system with pinned rows and columns removed "

@@ -6,10 +6,12 @@
 #include "graded.h"
 #include "pins.h"
 #include "pins_in_test.h"
+#include "same_answer.h"
 
 #include <string>
 
 using wb::test::matrices_near;
+using wb::test::same_answer_twice;
 
 namespace {
 Eigen::VectorXi pins(std::initializer_list<int> list) {
@@ -31,6 +33,8 @@ WB_TEST(SelectionMatrix, PicksTheFreeCoordinatesInOrder, 2, "selection_matrix") 
   const int n = 5;
   const Eigen::VectorXi pinned = pins({1, 3});
   const Eigen::SparseMatrix<double> P = wb::selection_matrix(n, pinned);
+  EXPECT_TRUE(same_answer_twice("P for n = 5, pinned {1, 3}, built twice", Eigen::MatrixXd(P),
+                                Eigen::MatrixXd(wb::selection_matrix(n, pinned))));
   ASSERT_EQ(P.rows(), 9) << kShapeHint << " (n = 5, pinned {1, 3}: 9 x 15)";
   ASSERT_EQ(P.cols(), 15) << kShapeHint << " (n = 5, pinned {1, 3}: 9 x 15)";
   EXPECT_TRUE(matrices_near("P for n = 5, pinned vertices {1, 3}",
@@ -81,6 +85,8 @@ WB_TEST(PinnedPositions, HoldThePinnedCoordinatesAndZerosElsewhere, 2, "pinned_p
   expected.segment<3>(0) = q.segment<3>(0);
   expected.segment<3>(15) = q.segment<3>(15);
   const Eigen::VectorXd b = wb::pinned_positions(q, wb::test::selection_in_test(n, pinned));
+  EXPECT_TRUE(same_answer_twice("b for n = 6, pinned {0, 5}, called twice", b,
+                                wb::pinned_positions(q, wb::test::selection_in_test(n, pinned))));
   EXPECT_TRUE(matrices_near("b for n = 6, pinned {0, 5}", expected, b, 1e-14,
                             "b = q - P^T P q keeps the PINNED coordinates and is zero at the "
                             "free ones"));
@@ -121,6 +127,8 @@ WB_TEST(FullCoordinates, MoveOnlyTheFreeVertices, 1, "full_coordinates") {
   b.head<3>() << 1.0, 2.0, 3.0;
   const Eigen::VectorXd q_hat = Eigen::VectorXd::LinSpaced(9, -4.0, 4.0);
   const Eigen::VectorXd q = wb::full_coordinates(q_hat, P, b);
+  EXPECT_TRUE(same_answer_twice("q = P^T q^ + b for n = 4, pinned {0}, called twice", q,
+                                wb::full_coordinates(q_hat, P, b)));
   ASSERT_EQ(q.size(), 12) << "q is the full 3n-vector";
   EXPECT_TRUE(matrices_near("the pinned vertex 0 in q", b.head<3>(), q.head<3>(), 1e-15,
                             "a pinned vertex sits at b, whatever q^ is"));
