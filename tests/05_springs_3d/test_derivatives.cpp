@@ -6,6 +6,7 @@
 #include "compare.h"
 #include "finite_difference.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "spring_cases.h"
 #include "springs_3d.h"
 
@@ -15,6 +16,7 @@
 using wb::test::fmt;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
 
 namespace {
 
@@ -67,6 +69,10 @@ WB_TEST(SpringGradient, MatchesCentralFiniteDifferencesOfTheEnergy, 3, "spring_g
 }
 
 WB_TEST(SpringGradient, GivesForcesThatSumToZero, 1, "spring_gradient") {
+  EXPECT_TRUE(same_answer_twice(
+      "dV/dq from (0.3, -0.2, 1.1) to (1.4, 0.9, -0.6), l0 = 0.8, k = 40, called twice",
+      wb::spring_gradient({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0),
+      wb::spring_gradient({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0)));
   for (const auto& c : wb::test::spring_cases()) {
     const wb::Vector6d g = wb::spring_gradient(c.x0, c.x1, c.l0, c.k);
     EXPECT_TRUE(matrices_near("force on x0 plus force on x1, spring " + c.name,
@@ -125,6 +131,10 @@ WB_TEST(SpringHessian, MatchesCentralFiniteDifferencesOfTheEnergy, 3, "spring_he
 }
 
 WB_TEST(SpringHessian, IsSymmetric, 1, "spring_hessian") {
+  EXPECT_TRUE(same_answer_twice(
+      "d2V/dq2 from (0.3, -0.2, 1.1) to (1.4, 0.9, -0.6), l0 = 0.8, k = 40, called twice",
+      wb::spring_hessian({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0),
+      wb::spring_hessian({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0)));
   for (const auto& c : wb::test::spring_cases()) {
     const Eigen::MatrixXd H = wb::spring_hessian(c.x0, c.x1, c.l0, c.k);
     EXPECT_TRUE(matrices_near("transpose of d2V/dq2, spring " + c.name, H, H.transpose(), 1e-12,
@@ -162,6 +172,9 @@ WB_TEST(GravityGradient, MatchesCentralFiniteDifferencesOfTheGravityPotential, 2
         "gravity_gradient") {
   const double m = 0.45;
   const Eigen::Vector3d g(0.8, -1.2, -9.81);
+  EXPECT_TRUE(same_answer_twice("dV_g/dx at x = (1.5, -2, 4), m = 0.45, called twice",
+                                wb::gravity_gradient({1.5, -2.0, 4.0}, m, g),
+                                wb::gravity_gradient({1.5, -2.0, 4.0}, m, g)));
   for (const Eigen::Vector3d& x : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.5, -2.0, 4.0)}) {
     const Eigen::VectorXd fd = wb::test::central_gradient(
         [&](const Eigen::VectorXd& y) { return -m * g.dot(y); }, x);

@@ -4,17 +4,35 @@
 // rest length, unchanged by a rigid motion.
 #include "compare.h"
 #include "graded.h"
+#include "same_answer.h"
 #include "spring_cases.h"
 #include "springs_3d.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 using wb::test::fmt;
 using wb::test::near_rel;
+using wb::test::same_answer_twice;
+
+namespace {
+// The hint for a length l of dx that came out wrong: names the dropped z when that is what came.
+std::string length_hint(const Eigen::Vector3d& dx, double l) {
+  if (dx[2] != 0 && std::abs(l - std::hypot(dx[0], dx[1])) <= 1e-12 * std::max(1.0, l))
+    return "your length is sqrt(dx^2 + dy^2): the z component of dx = x1 - x0 is missing "
+           "(this spring's dz = " + fmt(dx[2]) + "); the length takes all three coordinates";
+  return "l = sqrt(dx^T dx) with dx = x1 - x0 (a square root of the squared distance, not the "
+         "squared distance)";
+}
+}  // namespace
 
 WB_TEST(ParticleKineticEnergy, IsHalfVelocityTimesMassMatrixTimesVelocity, 2,
         "particle_kinetic_energy") {
   const double m = 2.3;
+  EXPECT_TRUE(same_answer_twice("T of v = (0.3, 1.2, -3.1), m = 2.3, called twice",
+                                wb::particle_kinetic_energy({0.3, 1.2, -3.1}, m),
+                                wb::particle_kinetic_energy({0.3, 1.2, -3.1}, m)));
   for (const Eigen::Vector3d& v : {Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(0.0, -2.0, 0.5),
                                   Eigen::Vector3d(0.3, 1.2, -3.1), Eigen::Vector3d::Zero().eval()}) {
     const double expected = 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -39,16 +57,20 @@ WB_TEST(ParticleKineticEnergy, DependsOnSpeedAndMassOnly, 1, "particle_kinetic_e
 }
 
 WB_TEST(SpringLength, IsTheEuclideanDistanceBetweenTheEndPoints, 2, "spring_length") {
+  EXPECT_TRUE(same_answer_twice("l from (0.3, -0.2, 1.1) to (1.4, 0.9, -0.6), called twice",
+                                wb::spring_length({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}),
+                                wb::spring_length({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6})));
   for (const auto& c : wb::test::spring_cases()) {
     const Eigen::Vector3d d = c.x1 - c.x0;
+    const double l = wb::spring_length(c.x0, c.x1);
     EXPECT_TRUE(near_rel("l for the spring " + c.name,
-                         std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]),
-                         wb::spring_length(c.x0, c.x1), 1e-14, 1e-12,
-                         "l = sqrt(dx^T dx) with dx = x1 - x0 (a square root of the squared "
-                         "distance, not the squared distance)"));
+                         std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), l, 1e-14, 1e-12,
+                         length_hint(d, l)));
   }
   EXPECT_TRUE(near_rel("l from (1, 2, 2) to (4, 6, 14)", 13.0,
-                       wb::spring_length({1.0, 2.0, 2.0}, {4.0, 6.0, 14.0}), 1e-14));
+                       wb::spring_length({1.0, 2.0, 2.0}, {4.0, 6.0, 14.0}), 1e-14, 1e-12,
+                       length_hint({3.0, 4.0, 12.0},
+                                   wb::spring_length({1.0, 2.0, 2.0}, {4.0, 6.0, 14.0}))));
 }
 
 WB_TEST(SpringLength, IsUnchangedByARigidMotionAndBySwappingTheEnds, 1, "spring_length") {
@@ -65,6 +87,10 @@ WB_TEST(SpringLength, IsUnchangedByARigidMotionAndBySwappingTheEnds, 1, "spring_
 }
 
 WB_TEST(SpringPotentialEnergy, IsHalfKTimesTheStrainSquared, 2, "spring_potential_energy") {
+  EXPECT_TRUE(same_answer_twice(
+      "V from (0.3, -0.2, 1.1) to (1.4, 0.9, -0.6), l0 = 0.8, k = 40, called twice",
+      wb::spring_potential_energy({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0),
+      wb::spring_potential_energy({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0)));
   for (const auto& c : wb::test::spring_cases())
     EXPECT_TRUE(near_rel("V for the spring " + c.name,
                          wb::test::spring_energy_in_test(wb::test::stack(c.x0, c.x1), c.l0, c.k),
@@ -101,6 +127,9 @@ WB_TEST(SpringPotentialEnergy, IsUnchangedByARigidMotion, 1, "spring_potential_e
 WB_TEST(GravityPotentialEnergy, IsMinusMassTimesGDotX, 2, "gravity_potential_energy") {
   const double m = 0.35;
   const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  EXPECT_TRUE(same_answer_twice("V_g at x = (0.4, -3, 2), m = 0.35, called twice",
+                                wb::gravity_potential_energy({0.4, -3.0, 2.0}, m, g),
+                                wb::gravity_potential_energy({0.4, -3.0, 2.0}, m, g)));
   EXPECT_TRUE(near_rel("V_g at height z = 2 (m = 0.35, g = (0, 0, -9.81))", m * 9.81 * 2.0,
                        wb::gravity_potential_energy({0.4, -3.0, 2.0}, m, g), 1e-13, 1e-12,
                        "V_g = -m g^T x = m |g| z: it grows with height, so mind the sign"));
