@@ -9,6 +9,9 @@
 using namespace wb::test;
 
 namespace {
+const wb::VectorXd kQ = (wb::VectorXd(2) << -0.7, 1.2).finished();
+const wb::VectorXd kV = (wb::VectorXd(2) << 0.9, -0.4).finished();
+
 // Two masses coupled by a spring, each tied to a wall, with damping: f = K q - b v.
 struct Coupled {
   wb::VectorXd m = (wb::VectorXd(2) << 0.8, 2.5).finished();
@@ -23,23 +26,29 @@ struct Coupled {
         },
         [K_](const wb::VectorXd&, wb::MatrixXd& Kq) { Kq = K_; });
   }
+  // One step of `step` with damping b from (kQ, kV).
+  template <class StepFn>
+  wb::State one_step(StepFn&& step, double h) const {
+    wb::State y(kQ, kV);
+    wb::Workspace ws(2);
+    step(dynamics(b), h, y, ws);
+    return y;
+  }
+  // v + h M^-1 f(kQ, kV), written here.
+  wb::VectorXd kicked_velocity(double h) const {
+    return kV + h * (K * kQ - b * kV).cwiseQuotient(m);
+  }
 };
-const wb::VectorXd kQ = (wb::VectorXd(2) << -0.7, 1.2).finished();
-const wb::VectorXd kV = (wb::VectorXd(2) << 0.9, -0.4).finished();
 }  // namespace
 
 WB_TEST(ForwardEuler, TakesOneStepOfACoupledDampedSystemInClosedForm, 2, "forward_euler_step") {
   const Coupled c;
-  const wb::Dynamics d = c.dynamics(c.b);
   const double h = 0.12;
-  wb::State y(kQ, kV);
-  wb::Workspace ws(2);
-  wb::forward_euler_step(d, h, y, ws);
-  const wb::VectorXd f = c.K * kQ - c.b * kV;
+  const wb::State y = c.one_step(wb::forward_euler_step, h);
   EXPECT_TRUE(matrices_near("q+ of forward Euler on two coupled damped masses (dt = 0.12)",
                             kQ + h * kV, y.q, 1e-14, "q+ = q + dt v with the OLD velocity"));
   EXPECT_TRUE(matrices_near("v+ of forward Euler on two coupled damped masses (m = 0.8, 2.5)",
-                            kV + h * f.cwiseQuotient(c.m), y.v, 1e-14,
+                            c.kicked_velocity(h), y.v, 1e-14,
                             "v+ = v + dt M^-1 f(q^t, v^t): the force at the start of the step, "
                             "damping included, each entry divided by its own mass"));
 }
@@ -47,17 +56,13 @@ WB_TEST(ForwardEuler, TakesOneStepOfACoupledDampedSystemInClosedForm, 2, "forwar
 WB_TEST(SymplecticEuler, TakesOneStepOfACoupledDampedSystemInClosedForm, 2,
         "symplectic_euler_step") {
   const Coupled c;
-  const wb::Dynamics d = c.dynamics(c.b);
   const double h = 0.12;
-  wb::State y(kQ, kV);
-  wb::Workspace ws(2);
-  wb::symplectic_euler_step(d, h, y, ws);
-  const wb::VectorXd v_next = kV + h * (c.K * kQ - c.b * kV).cwiseQuotient(c.m);
+  const wb::State y = c.one_step(wb::symplectic_euler_step, h);
   EXPECT_TRUE(matrices_near("v+ of symplectic Euler on two coupled damped masses (dt = 0.12)",
-                            v_next, y.v, 1e-14,
+                            c.kicked_velocity(h), y.v, 1e-14,
                             "the kick uses f(q^t, v^t), damping included, divided by each mass"));
   EXPECT_TRUE(matrices_near("q+ of symplectic Euler (drift with the new velocity)",
-                            kQ + h * v_next, y.q, 1e-14, "q+ = q + dt v+"));
+                            kQ + h * c.kicked_velocity(h), y.q, 1e-14, "q+ = q + dt v+"));
 }
 
 WB_TEST(BackwardEuler, IsUndoneByAForwardEulerStepBackwards, 2, "backward_euler_step") {
