@@ -6,6 +6,7 @@
 #include "same_answer.h"
 #include "spring_1d.h"
 
+using wb::test::agree_rel;
 using wb::test::central_difference;
 using wb::test::near_rel;
 using wb::test::same_answer_twice;
@@ -41,7 +42,7 @@ WB_TEST(Stiffness, IsTheDerivativeOfTheForce, 2, "stiffness") {
   const wb::Spring1D s(1.5, k);
   EXPECT_TRUE(same_answer_twice("K(q = 2) with k = 4.5, called twice", wb::stiffness(s, 2.0),
                                 wb::stiffness(s, 2.0)));
-  EXPECT_TRUE(near_rel("K(q = 2) against K(q = -1) with k = 4.5 (the same at every q)",
+  EXPECT_TRUE(agree_rel("K(q = 2) against K(q = -1) with k = 4.5 (the same at every q)",
                        wb::stiffness(s, -1.0), wb::stiffness(s, 2.0), 1e-12, 1e-6,
                        "Hooke's force is linear, so its derivative K is one constant: a K that "
                        "changes with q (sign and all) is the force -k q itself, not its slope"));

@@ -93,8 +93,9 @@ WB_TEST(LevelSet, PointsHaveTheRequestedEnergy, 3, "level_set_point") {
       const double theta = 0.1 + 2 * M_PI * i / 10;
       const Eigen::Vector2d y = wb::level_set_point(s, E, theta);
       ASSERT_TRUE(near_rel("H of the level-set point at theta = " + fmt(theta) + ", E = " +
-                               fmt(E) + " (" + params(m, k) + "), got " + state(y),
-                           E, energy(m, k, y), 1e-13, 1.0, kSemiAxes));
+                               fmt(E) + " (" + params(m, k) + ")",
+                           E, energy(m, k, y), 1e-13, 1.0, kSemiAxes))
+          << "  your point: " << state(y);
     }
 }
 

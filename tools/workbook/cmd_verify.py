@@ -66,6 +66,7 @@ def verify_chapter(chapter, build_dir, jobs):
         if t.exercise not in known:
             problems.append(f"{t.name} grades '{t.exercise}', which is not an exercise in "
                             f"chapters/{chapter.name}/exercises.json")
+    unobserved = []   # graded tests with no observed check: decided by their report alone
     on_reference = runner.run_all(reference, tests, jobs=jobs, observe=True)
     on_skeleton = runner.run_all(skeleton, tests, jobs=jobs, observe=True)
     trusted = {o.test.name: o.observations for o in on_reference}
@@ -74,8 +75,7 @@ def verify_chapter(chapter, build_dir, jobs):
             problems.append(f"{o.test.name} does not pass on the reference ({o.status}): "
                             f"{o.message.splitlines()[0] if o.message else ''}")
         elif not trusted[o.test.name]:
-            problems.append(f"{o.test.name} observes no check (wb::test::near, near_rel, "
-                            "matrices_near): the grader could only take its report's word")
+            unobserved.append(o.test.name)
     for o in on_skeleton:
         if o.passed:
             problems.append(f"{o.test.name} passes on the untouched skeleton: it cannot fail")
@@ -108,6 +108,7 @@ def verify_chapter(chapter, build_dir, jobs):
         "mutants_caught": sum(m["caught"] for m in mutants),
         "mutants_diagnosed": sum(m["diagnosed_as"] == [m["name"]] for m in mutants),
         "mutant_details": mutants,
+        "decided_by_report_only": unobserved,
         "problems": problems,
         "signatures": mistakes,
     }
@@ -218,6 +219,9 @@ def run(args):
             named = ", ".join(m["diagnosed_as"]) or "nothing"
             say(f"    mutant {m['name']:<45} {'caught by ' + by if m['caught'] else 'NOT CAUGHT'}"
                 f"; diagnosed as {named}")
+        for name in r["decided_by_report_only"]:
+            say(f"    note: {name} observes no check (its checks are EXPECT_LT-style), so the "
+                "grader decides it from GoogleTest's report alone")
         for p in r["problems"]:
             say(f"    PROBLEM: {p}")
         ok = ok and not r["problems"] and n > 0

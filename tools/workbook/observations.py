@@ -127,9 +127,21 @@ def agrees(trusted, observed):
 
 def matches(trusted, observed, signature):
     """Is `observed` the same numbers as `signature` (a mistake's), to the check's tolerance
-    and by its predicate, with the signature in the place of the expected value?"""
-    return satisfies(trusted.predicate, signature.got, signature.rows, observed.got,
-                     observed.rows, trusted.tol, trusted.floor)
+    and by its predicate, with the signature in the place of the expected value? Non-finite
+    entries match only the same non-finite value (a NaN where the mistake gives NaN)."""
+    if observed.rows != signature.rows or len(observed.got) != len(signature.got):
+        return False
+    same = [(g, s) for g, s in zip(observed.got, signature.got)
+            if not (math.isfinite(g) and math.isfinite(s))]
+    if any(not (g == s or (math.isnan(g) and math.isnan(s))) for g, s in same):
+        return False
+    finite = [(g, s) for g, s in zip(observed.got, signature.got)
+              if math.isfinite(g) and math.isfinite(s)]
+    predicate = "abs" if trusted.predicate == "matrix" and same else trusted.predicate
+    tol = trusted.tol * max([1.0] + [abs(s) for s in signature.got if math.isfinite(s)]) \
+        if predicate != trusted.predicate else trusted.tol
+    return satisfies(predicate, [s for _, s in finite], len(finite), [g for g, _ in finite],
+                     len(finite), tol, trusted.floor)
 
 
 # ---------------------------------------------------------------- the trusted verdict

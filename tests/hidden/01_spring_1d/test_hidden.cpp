@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+using wb::test::agree_rel;
 using wb::test::fmt;
 using wb::test::near_rel;
 
@@ -18,7 +19,7 @@ WB_TEST(PotentialEnergy, QuadruplesWhenTheStretchDoubles, 1, "potential_energy")
     EXPECT_TRUE(near_rel("V(2q) / V(q) for q = " + fmt(q) + ", k = 3.7", 4.0,
                          wb::potential_energy(s, 2 * q) / V, 1e-12, 1.0,
                          "V is quadratic in q: V = 1/2 k q^2, not linear and not |q|"));
-    EXPECT_TRUE(near_rel("V(-q) against V(q) for q = " + fmt(q), V,
+    EXPECT_TRUE(agree_rel("V(-q) against V(q) for q = " + fmt(q), V,
                          wb::potential_energy(s, -q), 1e-14, 1e-12,
                          "stretching and compressing by the same amount store the same energy"));
   }
@@ -42,18 +43,18 @@ WB_TEST(ExactSolution, RunsBackwardsInTime, 2, "exact_solution") {
 WB_TEST(Force, IsLinearInTheDisplacementAndIgnoresTheMass, 1, "force") {
   const wb::Spring1D light(0.2, 5.3), heavy(7.0, 5.3);
   const double q1 = 0.45, q2 = -1.8;
-  EXPECT_TRUE(near_rel("f(2 q1 - 3 q2) against 2 f(q1) - 3 f(q2) for k = 5.3",
+  EXPECT_TRUE(agree_rel("f(2 q1 - 3 q2) against 2 f(q1) - 3 f(q2) for k = 5.3",
                        2 * wb::force(light, q1) - 3 * wb::force(light, q2),
                        wb::force(light, 2 * q1 - 3 * q2), 1e-13, 1.0,
                        "Hooke's force -k q is linear in q: no constant, no square"));
-  EXPECT_TRUE(near_rel("f(q = -1.8) for m = 7 against m = 0.2 (k = 5.3)", wb::force(light, q2),
+  EXPECT_TRUE(agree_rel("f(q = -1.8) for m = 7 against m = 0.2 (k = 5.3)", wb::force(light, q2),
                        wb::force(heavy, q2), 1e-14, 1.0, "the spring's force does not depend on the mass"));
 }
 
 WB_TEST(KineticEnergy, IsProportionalToTheMass, 1, "kinetic_energy") {
   const wb::Spring1D a(0.35, 2.0), b(4.2, 2.0);  // 12 times the mass
   for (double qdot : {-2.2, 0.9})
-    EXPECT_TRUE(near_rel("T(qdot = " + fmt(qdot) + ") for m = 4.2 against 12 times m = 0.35",
+    EXPECT_TRUE(agree_rel("T(qdot = " + fmt(qdot) + ") for m = 4.2 against 12 times m = 0.35",
                          12 * wb::kinetic_energy(a, qdot), wb::kinetic_energy(b, qdot), 1e-13,
                          1e-12, "T = 1/2 m qdot^2 grows with the mass, not with the stiffness"));
 }

@@ -9,7 +9,9 @@
 
 #include <cmath>
 
+using wb::test::agree_rel;
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near;
 using wb::test::near_rel;
@@ -19,7 +21,7 @@ WB_TEST(TotalEnergy, ObeysTheParallelogramLawOfAQuadraticForm, 1, "total_energy"
   const Eigen::Vector2d y1(1.3, -0.4), y2(-0.6, 2.2);
   const double lhs = wb::total_energy(s, y1 + y2) + wb::total_energy(s, y1 - y2);
   const double rhs = 2 * wb::total_energy(s, y1) + 2 * wb::total_energy(s, y2);
-  EXPECT_TRUE(near_rel("H(y1 + y2) + H(y1 - y2) against 2 H(y1) + 2 H(y2) (m = 0.7, k = 5.5)",
+  EXPECT_TRUE(agree_rel("H(y1 + y2) + H(y1 - y2) against 2 H(y1) + 2 H(y2) (m = 0.7, k = 5.5)",
                        rhs, lhs, 1e-13, 1.0,
                        "H = 1/2 m v^2 + 1/2 k q^2 is a quadratic form: no linear term, no |.|"));
   EXPECT_TRUE(near_rel("H at y = (v, q) = (2, 0), all kinetic (m = 0.7)", 0.5 * 0.7 * 4.0,
@@ -31,10 +33,10 @@ WB_TEST(PhaseRhs, IsOddAndDoesNotDependOnTheMass, 1, "phase_rhs") {
   const wb::Spring1D light(0.3, 2.4), heavy(5.0, 2.4);
   for (const Eigen::Vector2d& y : {Eigen::Vector2d(0.9, -1.7), Eigen::Vector2d(-2.5, 0.35)}) {
     const std::string at = "y = (" + fmt(y[0]) + ", " + fmt(y[1]) + ")";
-    EXPECT_TRUE(matrices_near("f(-y) against -f(y) at " + at + " (k = 2.4)",
+    EXPECT_TRUE(matrices_agree("f(-y) against -f(y) at " + at + " (k = 2.4)",
                               -wb::phase_rhs(light, y), wb::phase_rhs(light, -y), 1e-14,
                               "f(y) = B y is linear: no constant term"));
-    EXPECT_TRUE(matrices_near("f(y) for m = 5 against m = 0.3 at " + at + " (k = 2.4)",
+    EXPECT_TRUE(matrices_agree("f(y) for m = 5 against m = 0.3 at " + at + " (k = 2.4)",
                               wb::phase_rhs(light, y), wb::phase_rhs(heavy, y), 1e-14,
                               "the mass belongs to A, not to f: f = (-k q, v)"));
   }
@@ -57,7 +59,7 @@ WB_TEST(VectorField, DependsOnKOverMOnlyAndHasZeroDivergence, 2, "vector_field")
   };
   for (const Eigen::Vector2d& y : {Eigen::Vector2d(1.1, -0.6), Eigen::Vector2d(-0.3, 2.4)}) {
     const std::string at = "y = (" + fmt(y[0]) + ", " + fmt(y[1]) + ")";
-    EXPECT_TRUE(matrices_near("ydot for m = 3, k = 12 against m = 0.5, k = 2 at " + at,
+    EXPECT_TRUE(matrices_agree("ydot for m = 3, k = 12 against m = 0.5, k = 2 at " + at,
                               wb::vector_field(a, y), wb::vector_field(b, y), 1e-13,
                               "ydot = (-k q / m, v) depends on k/m only"));
     const Eigen::MatrixXd J = wb::test::central_jacobian(field, y);
@@ -73,11 +75,11 @@ WB_TEST(LevelSet, IsPeriodicAndMirroredInTheta, 2, "level_set_point") {
   const double E = 3.3;
   for (double theta : {0.35, 2.0, 4.4}) {
     const Eigen::Vector2d y = wb::level_set_point(s, E, theta);
-    EXPECT_TRUE(matrices_near("point at theta + 2 pi against theta = " + fmt(theta),
+    EXPECT_TRUE(matrices_agree("point at theta + 2 pi against theta = " + fmt(theta),
                               y, wb::level_set_point(s, E, theta + 2 * M_PI), 1e-12,
                               "theta is a phase: period 2 pi"));
     const Eigen::Vector2d mirrored = wb::level_set_point(s, E, -theta);
-    EXPECT_TRUE(matrices_near("point at -theta against theta = " + fmt(theta) +
+    EXPECT_TRUE(matrices_agree("point at -theta against theta = " + fmt(theta) +
                                   " with v negated (m = 1.9, k = 0.65, E = 3.3)",
                               Eigen::Vector2d(-y[0], y[1]), mirrored, 1e-12,
                               "q = sqrt(2E/k) cos(theta) is even in theta, v = -sqrt(2E/m) "

@@ -71,8 +71,9 @@ memory (the oracle's numbers exist there while a check runs) and writes them as 
 or patches the harness in memory, can still forge a pass; so can one who reimplements every
 oracle of a test (GSL reference runs, closed forms) to compute the expected numbers, which is
 more work than the exercise. Checks written with plain EXPECT_LT / ASSERT_EQ are decided by the
-report alone; a test whose every check is of that kind would be forgeable, which `verify`
-rejects. Such code is in the submitted source for anyone to read. Hidden tests run inside the
+report alone; a test whose every check is of that kind can be forged like before, and
+`verify` lists them ("decided_by_report_only"; in chapters 3 and 4 the energy-grows-at-every-
+step and stability-bound tests, 1-3 points each). Such code is in the submitted source for anyone to read. Hidden tests run inside the
 student's process, so their failure messages can be observed by that process (without their
 expected values).
 
