@@ -59,7 +59,10 @@ SceneDesc::SceneDesc(const Mesh& mesh, const Eigen::VectorXi& pinned_, const Eig
       integrator(integrator_) {}
 
 SceneDesc::SceneDesc(const Scene& scene, Integrator integrator_)
-    : SceneDesc(scene.mesh, scene.pinned, scene.g, scene.dt, integrator_) {}
+    : SceneDesc(scene.mesh, scene.pinned, scene.g, scene.dt, integrator_) {
+  damping = scene.damping;
+  hessian = scene.hessian;
+}
 
 namespace {
 

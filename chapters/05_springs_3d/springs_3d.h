@@ -54,4 +54,18 @@ double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g);
 /// @return       3-vector dV_g/dx; the force of gravity m g is minus it
 Vector3d gravity_gradient(const Vector3d& x, double m, const Vector3d& g);
 
+// Given (not exercises, chapters/05_springs_3d/given_projected_hessian.cpp): the projected
+// spring Hessian, for stiff scenes whose compressed springs make M - dt^2 K indefinite.
+
+/// The rest length whose exact Hessian is the projected one, min(l0, l)
+/// @param[in] x0, x1  3-vectors: the spring's end points
+/// @param[in] l0      rest length, >= 0
+/// @return            l0 for a stretched spring (l >= l0), l for a compressed one
+double projected_rest_length(const Vector3d& x0, const Vector3d& x1, double l0);
+
+/// The spring's Hessian (eq. 5.6) with 1 - l0/l clamped at 0: positive semi-definite  (eq. 5.10)
+/// @param[in] x0, x1, l0, k  as for spring_hessian
+/// @return                   6x6 symmetric matrix: spring_hessian at the rest length min(l0, l)
+Matrix6d projected_spring_hessian(const Vector3d& x0, const Vector3d& x1, double l0, double k);
+
 }  // namespace wb

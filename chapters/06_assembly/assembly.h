@@ -8,6 +8,9 @@
 #include "wb/mesh.h"
 
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <string>
 
 namespace wb {
 
@@ -50,5 +53,33 @@ MeshState linearly_implicit_step(const VectorXd& q, const VectorXd& v,
                                  const Eigen::SparseMatrix<double>& M,
                                  const Eigen::SparseMatrix<double>& K, const VectorXd& f,
                                  double dt);
+
+// Given (not exercises, chapters/06_assembly/given_step_matrix.cpp): the stiffness with the
+// projected spring Hessian, and what an LDL^T factorisation of a step matrix says about it
+// (chapter 7's driver checks every step's matrix with it: linearly_implicit_step itself just
+// solves the system it is given, definite or not).
+
+/// K = sum_j E_j^T K_j E_j with chapter 5's projected Hessian (eq. 5.10, 6.5): -K is positive
+/// semi-definite, so M - dt^2 K is positive definite for every dt.
+/// @param[in] q, E, l0, k  as for assemble_stiffness
+/// @return                 3n x 3n sparse symmetric matrix K
+Eigen::SparseMatrix<double> assemble_projected_stiffness(const VectorXd& q,
+                                                         const Eigen::MatrixXi& E,
+                                                         const VectorXd& l0, const VectorXd& k);
+
+/// What the diagonal D of an LDL^T factorisation says about the matrix (Sylvester's law of
+/// inertia: as many negative pivots as negative eigenvalues).
+struct StepMatrixPivots {
+  /// below this times the largest pivot, the smallest counts as zero (singular)
+  static constexpr double kSingularRatio = 1e-13;
+  bool factorised = false;   ///< info() == Success (false: a zero pivot stopped it)
+  double smallest = 0, largest = 0;
+  long negative = 0;         ///< the number of negative pivots
+  bool positive_definite() const;
+  /// "SYSTEM is indefinite: 3 negative pivots ..., the smallest -12.5. ... Cures: ..."
+  std::string describe(const std::string& system) const;
+};
+StepMatrixPivots step_matrix_pivots(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& ldlt);
+
 
 }  // namespace wb

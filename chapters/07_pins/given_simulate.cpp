@@ -4,6 +4,7 @@
 #include "springs_3d.h"
 
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -35,8 +36,34 @@ MeshState rest_state(const Scene& scene) {
   return {q, VectorXd::Zero(q.size())};
 }
 
+namespace {
+
+std::string indefinite_step_message(long step, double dt, const StepMatrixPivots& pivots,
+                                    const std::string& system) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "linearly-implicit Euler stopped before step " << step << " (dt = " << dt
+      << "): " << pivots.describe(system);
+  return out.str();
+}
+
+}  // namespace
+
+IndefiniteStep::IndefiniteStep(long step, double dt, const StepMatrixPivots& pivots,
+                               const std::string& system)
+    : Diverged(indefinite_step_message(step, dt, pivots, system), step), pivots_(pivots) {}
+
+// ---------------------------------------------------------------------------------------------
+// Simulation: M, (1 + dt alpha) M and P once; f, K (and the check of the step matrix) each step
+// ---------------------------------------------------------------------------------------------
+
 Simulation::Simulation(const Scene& scene)
-    : scene_(scene), M_(mass_matrix(scene.mesh.m)) {
+    : scene_(scene), M_(mass_matrix(scene.mesh.m)),
+      ldlt_(std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>()) {
+  require_non_negative("damping alpha", scene_.damping);
+  // f_d = -alpha M v taken implicitly: ((1 + dt alpha) M - dt^2 K) v+ = M v + dt f is the
+  // exercise's step (eq. 6.7) with M_step = (1 + dt alpha) M and f + f_d for f.
+  M_step_ = (1 + scene_.dt * scene_.damping) * M_;
   if (scene_.pinned.size() > 0)
     P_ = selection_matrix(static_cast<int>(scene_.mesh.vertices()), scene_.pinned);
 }
@@ -48,16 +75,40 @@ VectorXd Simulation::free_force(const VectorXd& q) const {
   return scene_.pinned.size() > 0 ? VectorXd(P_ * f) : f;
 }
 
+Eigen::SparseMatrix<double> Simulation::stiffness(const VectorXd& q) const {
+  const Mesh& mesh = scene_.mesh;
+  return scene_.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                              : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
+}
+
+// The step's matrix, factorised once more with its pattern analysed once, must be positive
+// definite: LDL^T solves an indefinite one without complaint, and that step gains energy. The
+// projected Hessian makes -K positive semi-definite, so there is nothing to check.
+void Simulation::check_step_matrix(const Eigen::SparseMatrix<double>& K, long step) {
+  if (scene_.hessian == Hessian::projected) return;
+  const double dt = scene_.dt;
+  const bool pinned = scene_.pinned.size() > 0;
+  const Eigen::SparseMatrix<double> A =
+      pinned ? Eigen::SparseMatrix<double>(P_ * (M_step_ - dt * dt * K) * P_.transpose())
+             : Eigen::SparseMatrix<double>(M_step_ - dt * dt * K);
+  if (A.nonZeros() != analysed_nonzeros_) ldlt_->analyzePattern(A), analysed_nonzeros_ = A.nonZeros();
+  ldlt_->factorize(A);
+  const StepMatrixPivots pivots = step_matrix_pivots(*ldlt_);
+  if (!pivots.positive_definite())
+    throw IndefiniteStep(step, dt, pivots, pinned ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
+}
+
 MeshState Simulation::step(const MeshState& s) {
   const Mesh& mesh = scene_.mesh;
   require_size("state q", s.q.size(), 3 * mesh.vertices());
   require_size("state v", s.v.size(), 3 * mesh.vertices());
-  const VectorXd f =
-      assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) + gravity_forces(s.q, mesh.m, scene_.g);
-  const Eigen::SparseMatrix<double> K = assemble_stiffness(s.q, mesh.E, mesh.l0, mesh.k);
+  const VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
+                     gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
+  const Eigen::SparseMatrix<double> K = stiffness(s.q);
+  check_step_matrix(K, steps_taken_ + 1);
   MeshState next = scene_.pinned.size() > 0
-                       ? reduced_step(s.q, s.v, M_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)
-                       : linearly_implicit_step(s.q, s.v, M_, K, f, scene_.dt);  // (eq. 6.7)
+                       ? reduced_step(s.q, s.v, M_step_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)
+                       : linearly_implicit_step(s.q, s.v, M_step_, K, f, scene_.dt);  // (eq. 6.7)
   ++steps_taken_;
   if (next.q.size() != s.q.size() || next.v.size() != s.v.size() || !next.q.allFinite() ||
       !next.v.allFinite())

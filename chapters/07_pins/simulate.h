@@ -1,13 +1,18 @@
 // The given driver of a mass-spring scene (wb/scene.h), built from the exercises of chapters
-// 5-7: each step assembles the spring force plus gravity and the stiffness, then takes the
-// linearly-implicit step, reduced to the free coordinates when something is pinned (and the
-// plain chapter 6 step when nothing is). Given code, not an exercise.
+// 5-7: each step assembles the spring force plus gravity (and the scene's damping) and the
+// stiffness (with chapter 5's exact or projected spring Hessian, as the scene says), checks
+// that the step's matrix is positive definite, then takes the linearly-implicit step, reduced
+// to the free coordinates when something is pinned (and the plain chapter 6 step when nothing
+// is). Given code, not an exercise.
 #pragma once
 
 #include "assembly.h"
 #include "pins.h"
 #include "wb/scene.h"
 
+#include <Eigen/SparseCholesky>
+
+#include <memory>
 #include <vector>
 
 namespace wb {
@@ -25,12 +30,27 @@ MeshEnergy mesh_energy(const Scene& scene, const MeshState& s);
 /// The scene at rest: q = flatten(mesh.X), v = 0.
 MeshState rest_state(const Scene& scene);
 
-/// A scene's simulation: M, P and b are made once, every step assembles f and K.
+/// Thrown by Simulation::step when the step's matrix, M - dt^2 K or P (M - dt^2 K) P^T (with
+/// (1 + dt alpha) M under damping), is not positive definite: the step it would take gains
+/// energy. The message names the step, the smallest pivot of D and the cures.
+class IndefiniteStep : public Diverged {
+ public:
+  IndefiniteStep(long step, double dt, const StepMatrixPivots& pivots, const std::string& system);
+  const StepMatrixPivots& pivots() const { return pivots_; }
+
+ private:
+  StepMatrixPivots pivots_;
+};
+
+/// A scene's simulation: M, (1 + dt alpha) M and P are made once (b is q's pinned part: the
+/// step keeps it, pinned velocities being 0); every step assembles f and K.
 class Simulation {
  public:
   explicit Simulation(const Scene& scene);
 
-  /// One step from s; throws wb::Diverged when the new state is not finite.
+  /// One step from s. Throws wb::IndefiniteStep, before taking it, when the step's matrix is
+  /// not positive definite (checked with the exact Hessian; the projected one is positive
+  /// definite by construction), and wb::Diverged when the new state is not finite.
   MeshState step(const MeshState& s);
   /// `steps` steps from `start`: the states at steps 0, every, 2 every, ... (start included).
   std::vector<MeshState> run(const MeshState& start, int steps, int every = 1);
@@ -41,8 +61,14 @@ class Simulation {
   const Scene& scene() const { return scene_; }
 
  private:
+  Eigen::SparseMatrix<double> stiffness(const VectorXd& q) const;
+  void check_step_matrix(const Eigen::SparseMatrix<double>& K, long step);
+
   Scene scene_;
-  Eigen::SparseMatrix<double> M_, P_;
+  Eigen::SparseMatrix<double> M_, M_step_, P_;  ///< M, (1 + dt alpha) M, P
+  /// the check's factorisation, its pattern analysed once (shared by copies: scratch only)
+  std::shared_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
+  Eigen::Index analysed_nonzeros_ = -1;
   long steps_taken_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "wb/core.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace wb {
@@ -41,6 +42,11 @@ Diverged::Diverged(const std::string& method, long step, double dt, double stabl
                : std::string("; this method has no stable step bound for this problem"))),
       step_(step),
       stable_dt_bound_(stable_dt_bound) {}
+
+Diverged::Diverged(const std::string& message, long step)
+    : std::runtime_error(message),
+      step_(step),
+      stable_dt_bound_(std::numeric_limits<double>::infinity()) {}
 
 void require_finite(const char* name, double value) {
   if (!std::isfinite(value)) invalid(name, "must be a finite number", number(value));

@@ -21,12 +21,15 @@ void validate_pins(long n, const Eigen::VectorXi& pinned) {
                                 "): leave at least one free, or there is nothing to simulate");
 }
 
-Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_)
-    : mesh(std::move(mesh_)), pinned(std::move(pinned_)), g(g_), dt(dt_) {
+Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
+             double damping_, Hessian hessian_)
+    : mesh(std::move(mesh_)), pinned(std::move(pinned_)), g(g_), dt(dt_), damping(damping_),
+      hessian(hessian_) {
   validate_mesh(mesh);
   validate_pins(mesh.vertices(), pinned);
   require_finite("gravity g", Eigen::VectorXd(g));
   require_positive("time step dt", dt);
+  require_non_negative("damping alpha", damping);
 }
 
 Eigen::VectorXi top_corners(int nx, int ny) {

@@ -8,6 +8,13 @@ target_link_libraries(test_sim PRIVATE wb_sim GSL::gsl Boost::headers GTest::gte
 gtest_discover_tests(test_sim TEST_PREFIX "sim." DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS "stress" TIMEOUT 120)
 
+# The textbook step under stress: chapter 7's given driver on stiff cloths (reference build).
+wb_all_libraries(reference wb_textbook_libs)
+add_executable(test_textbook_stress test_textbook_stress.cpp)
+target_link_libraries(test_textbook_stress PRIVATE ${wb_textbook_libs} GTest::gtest_main wb_warnings)
+gtest_discover_tests(test_textbook_stress TEST_PREFIX "stress." DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS "stress" TIMEOUT 120)
+
 # Counting malloc means interposing it: not under the sanitizers, which interpose it themselves.
 if(NOT WB_SANITIZE)
   add_executable(test_sim_alloc test_no_allocation.cpp)

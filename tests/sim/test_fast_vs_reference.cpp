@@ -84,6 +84,18 @@ TEST(FastPath, ImplicitClothMatchesTheGivenChapter7Driver) {
   EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
 }
 
+// The scene's damping and Hessian reach both paths: mass-proportional damping taken
+// implicitly and the projected spring Hessian, in the given driver and in sim/.
+TEST(FastPath, DampedProjectedClothMatchesTheGivenChapter7Driver) {
+  const wb::Scene scene(small_cloth(), wb::top_corners(7, 6), g, 1.0 / 30, 0.7, wb::Hessian::projected);
+  wb::Simulation reference(scene);
+  const auto frames = reference.run(wb::rest_state(scene), 45, 45);
+  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  s.run(45);
+  EXPECT_LT(max_diff(s.q(), frames.back().q), 1e-10) << s.stages();
+  EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
+}
+
 TEST(FastPath, EverySolverAndSkipGivesTheSameStates) {
   // the pattern rebuilt every step (the generic path) and CG to 1e-13 against LDL^T
   const wb::Mesh cloth = small_cloth();

@@ -39,6 +39,10 @@ class Diverged : public std::runtime_error {
   long step() const { return step_; }
   double stable_dt_bound() const { return stable_dt_bound_; }
 
+ protected:
+  /// A divergence its thrower explains in its own words (no stable step bound).
+  Diverged(const std::string& message, long step);
+
  private:
   long step_;
   double stable_dt_bound_;

@@ -1,5 +1,6 @@
-// A mass-spring scene (chapters 6-7): a mesh, the vertices pinned in place, gravity and the
-// time step. Constructing one checks every parameter. Given code.
+// A mass-spring scene (chapters 6-7): a mesh, the vertices pinned in place, gravity, the time
+// step, mass-proportional damping and the spring Hessian of the implicit step. Constructing
+// one checks every parameter. Given code.
 #pragma once
 
 #include "wb/mesh.h"
@@ -14,13 +15,22 @@ namespace wb {
 /// none is repeated, and at least one vertex is left free.
 void validate_pins(long n, const Eigen::VectorXi& pinned);
 
+/// Which spring Hessian goes into K (chapter 5, eq. 5.6 and 5.10).
+enum class Hessian {
+  exact,      ///< as chapter 5: indefinite when a spring is compressed (l < l0)
+  projected,  ///< 1 - l0/l clamped at 0: -K positive semi-definite, M - dt^2 K positive definite
+};
+
 struct Scene {
   Mesh mesh;                 ///< checked with validate_mesh
   Eigen::VectorXi pinned;    ///< vertex indices held in place (may be empty), checked
   Eigen::Vector3d g;         ///< gravitational acceleration, e.g. (0, 0, -9.81); finite
   double dt;                 ///< time step, > 0
+  double damping = 0;        ///< alpha >= 0 of the mass-proportional damping f_d = -alpha M v
+  Hessian hessian = Hessian::exact;  ///< the spring Hessian of the implicit step's K
 
-  Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_);
+  Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
+        double damping_ = 0, Hessian hessian_ = Hessian::exact);
 };
 
 /// The vertex indices of the grid_cloth(nx, ny, ...) corners (i, j) = (0, ny-1) and

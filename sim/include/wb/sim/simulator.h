@@ -89,7 +89,7 @@ struct SceneDesc {
   /// A mesh at rest with the given pins, gravity and step.
   SceneDesc(const Mesh& mesh, const Eigen::VectorXi& pinned, const Eigen::Vector3d& g, double dt,
             Integrator integrator);
-  /// Chapter 7's scene (wb/scene.h).
+  /// Chapter 7's scene (wb/scene.h): its mesh, pins, gravity, dt, damping and Hessian.
   SceneDesc(const Scene& scene, Integrator integrator);
 };
 

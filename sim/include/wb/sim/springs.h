@@ -8,6 +8,7 @@
 #pragma once
 
 #include "wb/mesh.h"
+#include "wb/scene.h"
 
 #include <Eigen/Core>
 
@@ -34,11 +35,9 @@ struct SpringSet {
   bool linear() const;
 };
 
-/// Which Hessian a spring contributes to K (chapter 5's H = k (u u^T + (1 - l0/l)(I - u u^T))).
-enum class Hessian {
-  exact,      ///< as chapter 5: indefinite when the spring is compressed (l < l0)
-  projected,  ///< 1 - l0/l clamped at 0: the positive part, so M - dt^2 K stays positive definite
-};
+/// Which Hessian a spring contributes to K (chapter 5's H = k (u u^T + (1 - l0/l)(I - u u^T))):
+/// the scene's own option (wb/scene.h), exact or projected (1 - l0/l clamped at 0).
+using wb::Hessian;
 
 /// f += the spring forces at q (eq. 6.4): f_a -= k (l - l0) u, f_b += k (l - l0) u.
 ///
