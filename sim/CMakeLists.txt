@@ -3,7 +3,13 @@
 # stability theory the stress tests compare with. It links the reference of every chapter so
 # that its users (tests/sim, bench/) can compare it with the chapters' functions.
 wb_all_libraries(reference wb_sim_chapter_libs)
-add_library(wb_sim STATIC simulator.cpp sparse_system.cpp multigrid.cpp stability.cpp
-            adaptive.cpp)
+# The simulator by concern: scene.cpp (names, scene, validation, energy), simulator.cpp
+# (construction, state, the step driver), explicit_step.cpp, rk4_nystrom.cpp (the fused RK4
+# passes and their AVX variant), implicit_step.cpp (the solver trial, LDL^T or CG, the
+# fall-back), newton_safeguard.cpp, spectrum.cpp (Lanczos, the stable step bound); the
+# implicit step's systems in implicit_systems.h.
+add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.cpp
+            implicit_step.cpp newton_safeguard.cpp spectrum.cpp sparse_system.cpp multigrid.cpp
+            stability.cpp adaptive.cpp)
 target_include_directories(wb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wb_sim PUBLIC ${wb_sim_chapter_libs} PRIVATE wb_warnings)

@@ -1,0 +1,180 @@
+// The fast simulator's linearly-implicit step (chapters 6-7): the solver trial of
+// Solver::automatic, the generic path (Skips::pattern off), assembly through the indices found
+// once, LDL^T or CG, and CG's fall-back to LDL^T.
+#include "wb/sim/simulator.h"
+#include "implicit_systems.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wb::sim {
+
+using namespace detail;
+
+// ---------------------------------------------------------------------------------------------
+// One linearly-implicit step
+// ---------------------------------------------------------------------------------------------
+
+void Simulator::implicit_step() {
+  Implicit& s = *imp_;
+  const double dt = scene_.dt, dt2 = dt * dt;
+  const bool timed = scene_.time_phases;
+  Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
+  const auto phase = [&](double& total) {
+    if (!timed) return;
+    const Clock::time_point t1 = Clock::now();
+    total += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+  Solver solver = solver_;
+  if (scene_.solver == Solver::automatic && steps_ < 9 && !s.cg_failed) {
+    // the trial: 3 steps each of LDL^T, CG with the scene's preconditioner, CG with the other
+    solver = steps_ < 3 ? Solver::ldlt : Solver::cg;
+    s.use_other = steps_ >= 6;
+    if (steps_ == 0 && s.cg_built && !s.constant) {
+      // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
+      // and are kept) built from the first step's matrix, as for a scene that names it, rather
+      // than at the trial's seventh step. (f_ is zeroed below: the forces assembled here go.)
+      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+      s.cg.prepare(s.cgs.B);
+      s.cg_other.prepare(s.cgs.B);
+    }
+  }
+  solver_ = solver;
+
+  f_.setZero();
+  if (s.generic) {
+    // Skips::pattern off: the pattern is found again every step. LDL^T: what most course
+    // code does (chapter 6's triplets, setFromTriplets, SimplicialLDLT::compute); CG: its
+    // block pattern rebuilt (sorting every row) before the values are written.
+    if (solver == Solver::ldlt) {
+      std::vector<Eigen::Triplet<double>> T;
+      T.reserve(static_cast<std::size_t>(36 * scene_.springs.size() + 3 * s.natural.u.slots()));
+      for (int p = 0; p < s.natural.u.slots(); ++p)
+        for (int c = 0; c < 3; ++c) T.emplace_back(3 * p + c, 3 * p + c, s.natural.mslot[static_cast<std::size_t>(p)]);
+      for (int j = 0; j < scene_.springs.size(); ++j) {
+        double fa[3], H[6];
+        spring_force_and_hessian(scene_.springs, j, q_.data(), scene_.hessian, fa, H);
+        const int a = scene_.springs.a[static_cast<std::size_t>(j)], b = scene_.springs.b[static_cast<std::size_t>(j)];
+        for (int c = 0; c < 3; ++c) f_[3 * a + c] += fa[c], f_[3 * b + c] -= fa[c];
+        const int ps[2] = {s.natural.u.slot_of_vertex[static_cast<std::size_t>(a)],
+                           s.natural.u.slot_of_vertex[static_cast<std::size_t>(b)]};
+        for (int x = 0; x < 2; ++x)
+          for (int y = 0; y < 2; ++y) {
+            if (ps[x] < 0 || ps[y] < 0) continue;
+            const double scale = x == y ? dt2 : -dt2;
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) T.emplace_back(3 * ps[x] + r, 3 * ps[y] + c, scale * H[sym6(r, c)]);
+          }
+      }
+      s.generic_A.resize(s.natural.u.size(), s.natural.u.size());
+      s.generic_A.setFromTriplets(T.begin(), T.end());
+    } else {
+      s.cgs.B = BlockCsr(scene_.springs, s.cgs.u);
+      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    }
+    if (gravity_term_)
+      f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
+    phase(times_.assembly);
+    if (solver == Solver::ldlt) {
+      s.generic_ldlt.compute(s.generic_A);  // ordering + symbolic + numeric, every step
+      if (s.generic_ldlt.info() != Eigen::Success)
+        throw std::runtime_error("linearly-implicit step: M - dt^2 K could not be factorised");
+      phase(times_.factorisation);
+      s.natural.gather(m3_, v_, f_, dt);
+      s.natural.x = s.generic_ldlt.solve(s.natural.b);
+      s.natural.scatter(q_, v_, dt);
+      s.residual = -1;
+    } else {
+      s.active_cg().set_preconditioner(s.cgs.B);
+      phase(times_.factorisation);
+      s.cgs.gather(m3_, v_, f_, dt);
+      const int it = s.active_cg().solve(s.cgs.B, s.cgs.b, s.cgs.x, scene_.cg_tolerance, scene_.cg_max_iterations);
+      if (it < 0)
+        throw std::runtime_error("linearly-implicit step: CG failed (M - dt^2 K is not positive "
+                                 "definite, or no convergence)");
+      times_.iterations += it;
+      s.cgs.scatter(q_, v_, dt);
+      s.residual = s.active_cg().relative_residual();
+    }
+    phase(times_.solve);
+    return;
+  }
+
+  // 1. assembly: f and the values of A through the indices found once (or, for a linear
+  //    scene, f only: A was factorised at construction).
+  if (s.constant) {
+    add_linear_spring_forces(scene_.springs, q_.data(), f_.data());
+  } else if (solver == Solver::ldlt) {
+    s.ldl.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+  } else {
+    s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+  }
+  if (gravity_term_)
+    f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
+  phase(times_.assembly);
+
+  if (solver == Solver::ldlt) {
+    // 2. numeric factorisation only (the ordering and analysis were done once)
+    if (!s.constant) {
+      s.ldlt.refactorise(s.ldl.B.A);
+      if (s.ldlt.info() != Eigen::Success)
+        throw std::runtime_error("linearly-implicit step: M - dt^2 K could not be factorised "
+                                 "(a zero pivot)");
+    }
+    phase(times_.factorisation);
+    // 3. solve, in the slots' order (the permutation and the reduction in one gather)
+    s.ldl.gather(m3_, v_, f_, dt);
+    s.ldl.x = s.ldlt.solve(s.ldl.b);
+    s.ldl.scatter(q_, v_, dt);
+    s.residual = -1;  // computed on demand by last_residual()
+    phase(times_.solve);
+  } else {
+    PreconditionedCG& cg = s.active_cg();
+    bool preconditioned = true;
+    if (!s.constant) {
+      try {
+        cg.set_preconditioner(s.cgs.B);
+      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite:
+        preconditioned = false;               // handled below, as CG's own failure is
+      }
+    }
+    phase(times_.factorisation);
+    int it = -1;  // stays -1 when CG fails or could not be preconditioned
+    if (preconditioned && s.cgs.u.identity() && scene_.skips.reduction) {
+      // Nothing pinned: the unknowns are the coordinates, so CG runs on v itself (warm start
+      // from v^t, the answer v^{t+1}); no gather, no scatter.
+      s.cgs.b = m3_.cwiseProduct(v_) + dt * f_;
+      s.cgs.x = v_;  // kept in case CG fails and the step is taken again
+      it = cg.solve(s.cgs.B, s.cgs.b, v_, scene_.cg_tolerance, scene_.cg_max_iterations);
+      if (it >= 0) q_ += dt * v_;
+      else v_ = s.cgs.x;
+    } else if (preconditioned) {
+      s.cgs.gather(m3_, v_, f_, dt);
+      it = cg.solve(s.cgs.B, s.cgs.b, s.cgs.x, scene_.cg_tolerance, scene_.cg_max_iterations);
+      if (it >= 0) s.cgs.scatter(q_, v_, dt);
+    }
+    s.residual = cg.relative_residual();
+    phase(times_.solve);
+    if (it < 0) {
+      // M - dt^2 K is not positive definite (with the exact Hessian, a compressed spring makes
+      // it so) or CG did not converge: the automatic choice falls back to LDL^T for good.
+      if (scene_.solver == Solver::automatic && s.ldl_built) {
+        solver_ = Solver::ldlt;
+        s.cg_failed = true;
+        implicit_step();
+        return;
+      }
+      throw std::runtime_error(
+          "linearly-implicit step " + std::to_string(steps_ + 1) +
+          ": CG failed (M - dt^2 K is not positive definite, or no convergence in " +
+          std::to_string(scene_.cg_max_iterations) +
+          " iterations); with compressed springs use Hessian::projected, or the LDLT solver");
+    }
+    times_.iterations += it;
+  }
+}
+
+}  // namespace wb::sim
