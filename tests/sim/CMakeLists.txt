@@ -12,8 +12,9 @@ gtest_discover_tests(test_sim TEST_PREFIX "sim." DISCOVERY_MODE PRE_TEST
 wb_all_libraries(reference wb_textbook_libs)
 add_executable(test_textbook_stress test_textbook_stress.cpp)
 target_link_libraries(test_textbook_stress PRIVATE ${wb_textbook_libs} GTest::gtest_main wb_warnings)
+# (a 32 x 32 cloth takes 5 s of CPU, but over a minute on a loaded 2-core machine)
 gtest_discover_tests(test_textbook_stress TEST_PREFIX "stress." DISCOVERY_MODE PRE_TEST
-                     PROPERTIES LABELS "stress" TIMEOUT 120)
+                     PROPERTIES LABELS "stress" TIMEOUT 300)
 
 # Counting malloc means interposing it: not under the sanitizers, which interpose it themselves.
 if(NOT WB_SANITIZE)

@@ -23,10 +23,10 @@ wb::Scene stiff_cloth(int N, double k, wb::Hessian hessian) {
                    g, 1.0 / 30, 0.0, hessian);
 }
 
-// 10 x 10 over 1000 steps; 32 x 32 over 300 (the textbook step assembles by triplets and
+// 10 x 10 over 1000 steps; 32 x 32 over 200 (the textbook step assembles by triplets and
 // factorises from scratch, 24 ms a step at 32 x 32: 1000 steps would take 24 s of CPU a
-// stiffness, seven stiffnesses 3 minutes; by step 300 every cloth has settled).
-int steps_for(int N) { return N <= 10 ? 1000 : 300; }
+// stiffness, 3 minutes for the seven; by step 150 every cloth has settled within 1.5 J).
+int steps_for(int N) { return N <= 10 ? 1000 : 200; }
 
 // The smallest eigenvalue of the step's matrix P (M - dt^2 K) P^T at q, dense: the oracle of
 // the driver's LDL^T check (Sylvester: as many negative pivots as negative eigenvalues).
