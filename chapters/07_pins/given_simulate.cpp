@@ -17,6 +17,17 @@ VectorXd gravity_forces(const VectorXd& q, const VectorXd& m, const Vector3d& g)
   return f;
 }
 
+double mesh_potential_energy(const Scene& scene, const VectorXd& q) {
+  const Mesh& mesh = scene.mesh;
+  double V = 0;
+  for (Eigen::Index j = 0; j < mesh.springs(); ++j)
+    V += spring_potential_energy(q.segment<3>(3 * mesh.E(j, 0)), q.segment<3>(3 * mesh.E(j, 1)),
+                                 mesh.l0[j], mesh.k[j]);
+  for (Eigen::Index i = 0; i < mesh.vertices(); ++i)
+    V += gravity_potential_energy(q.segment<3>(3 * i), mesh.m[i], scene.g);
+  return V;
+}
+
 MeshEnergy mesh_energy(const Scene& scene, const MeshState& s) {
   const Mesh& mesh = scene.mesh;
   MeshEnergy e;
@@ -24,11 +35,28 @@ MeshEnergy mesh_energy(const Scene& scene, const MeshState& s) {
     e.T += particle_kinetic_energy(s.v.segment<3>(3 * i), mesh.m[i]);
     e.V_gravity += gravity_potential_energy(s.q.segment<3>(3 * i), mesh.m[i], scene.g);
   }
-  for (Eigen::Index j = 0; j < mesh.springs(); ++j)
-    e.V_springs += spring_potential_energy(s.q.segment<3>(3 * mesh.E(j, 0)),
-                                           s.q.segment<3>(3 * mesh.E(j, 1)), mesh.l0[j],
-                                           mesh.k[j]);
+  e.V_springs = mesh_potential_energy(scene, s.q) - e.V_gravity;
   return e;
+}
+
+Dynamics mesh_dynamics(const Scene& scene) {
+  const long n = scene.mesh.vertices();
+  VectorXd m3(3 * n), mask = VectorXd::Ones(3 * n);
+  for (Eigen::Index i = 0; i < n; ++i) m3.segment<3>(3 * i).setConstant(scene.mesh.m[i]);
+  for (Eigen::Index p = 0; p < scene.pinned.size(); ++p) mask.segment<3>(3 * scene.pinned[p]).setZero();
+  const auto f = [scene, m3, mask](const VectorXd& q, const VectorXd& v, VectorXd& out) {
+    const Mesh& mesh = scene.mesh;
+    out = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene.g);
+    if (scene.damping != 0) out -= scene.damping * m3.cwiseProduct(v);
+    out.array() *= mask.array();
+  };
+  const auto K = [scene, mask](const VectorXd& q, MatrixXd& out) {
+    const Mesh& mesh = scene.mesh;
+    out = mask.asDiagonal() * MatrixXd(scene.hessian == Hessian::projected
+                                           ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                           : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k));
+  };
+  return Dynamics(m3, f, K, [scene](const VectorXd& q) { return mesh_potential_energy(scene, q); });
 }
 
 MeshState rest_state(const Scene& scene) {

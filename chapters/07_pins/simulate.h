@@ -7,6 +7,7 @@
 #pragma once
 
 #include "assembly.h"
+#include "integrator.h"
 #include "pins.h"
 #include "wb/scene.h"
 
@@ -26,6 +27,16 @@ struct MeshEnergy {
   double total() const { return T + V_springs + V_gravity; }
 };
 MeshEnergy mesh_energy(const Scene& scene, const MeshState& s);
+
+/// The potential energy of the springs and gravity at q (chapter 5's functions).
+double mesh_potential_energy(const Scene& scene, const VectorXd& q);
+
+/// The scene as chapter 3's equations of motion M qddot = f(q, v) (wb::Dynamics), so that the
+/// steps of chapters 3 and 4 run on a mesh through wb::integrate (with dt = scene.dt, or any):
+/// m one mass per coordinate; f the springs (eq. 6.4), gravity and the damping -alpha M v;
+/// K = df/dq (dense, with the scene's Hessian: backward Euler's); V the potential energy.
+/// Pinned coordinates get no force and no stiffness: started at rest, they never move.
+Dynamics mesh_dynamics(const Scene& scene);
 
 /// The scene at rest: q = flatten(mesh.X), v = 0.
 MeshState rest_state(const Scene& scene);

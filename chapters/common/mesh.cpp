@@ -53,7 +53,7 @@ void validate_mesh(const Mesh& mesh) {
     if ((mesh.X.row(a) - mesh.X.row(b)).norm() == 0)
       invalid(name + " has zero length: vertices " + std::to_string(a) + " and " +
               std::to_string(b) + " coincide at " + point(mesh.X, a));
-    require_positive((name + ": rest length l0").c_str(), mesh.l0[j]);
+    require_non_negative((name + ": rest length l0").c_str(), mesh.l0[j]);
     require_positive((name + ": stiffness k").c_str(), mesh.k[j]);
   }
   for (Eigen::Index i = 0; i < n; ++i)

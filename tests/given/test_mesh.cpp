@@ -83,8 +83,8 @@ TEST(Mesh, ValidationNamesTheFirstProblem) {
   bad.k[0] = -3;
   EXPECT_MESSAGE(wb::validate_mesh(bad), "spring 0 (0, 1): stiffness k must be > 0 (got -3)");
   bad = mesh;
-  bad.l0[1] = 0;
-  EXPECT_MESSAGE(wb::validate_mesh(bad), "spring 1 (1, 2): rest length l0 must be > 0 (got 0)");
+  bad.l0[1] = -0.5;
+  EXPECT_MESSAGE(wb::validate_mesh(bad), "spring 1 (1, 2): rest length l0 must be >= 0 (got -0.5)");
   bad = mesh;
   bad.m[2] = 0;
   EXPECT_MESSAGE(wb::validate_mesh(bad), "vertex 2: mass m must be > 0 (got 0)");

@@ -96,6 +96,41 @@ TEST(FastPath, DampedProjectedClothMatchesTheGivenChapter7Driver) {
   EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
 }
 
+// Chapter 7's adapter wb::mesh_dynamics: the scene as chapter 3's Dynamics, so that chapter 3's
+// symplectic Euler and chapter 4's RK4 (reference) run on a damped pinned cloth through
+// wb::integrate, against the fast explicit path on the same scene.
+TEST(FastPath, ChapterStepsOnTheMeshDynamicsMatchTheExplicitPath) {
+  const wb::Scene scene(small_cloth(), wb::top_corners(7, 6), g, 2e-4, 0.4);
+  const wb::Dynamics d = wb::mesh_dynamics(scene);
+  const wb::MeshState rest = wb::rest_state(scene);
+  const std::pair<sim::Integrator, wb::Method> methods[] = {
+      {sim::Integrator::symplectic_euler, {"symplectic Euler", wb::symplectic_euler_step, 1}},
+      {sim::Integrator::rk4, {"RK4", wb::rk4_step, 4}}};
+  for (const auto& [I, method] : methods) {
+    const wb::State end = wb::integrate(method, d, wb::State(rest.q, rest.v), scene.dt, 300);
+    sim::Simulator s(sim::SceneDesc(scene, I));
+    s.run(300);
+    EXPECT_LT(max_diff(s.q(), end.q), 1e-10) << method.name;
+    EXPECT_LT(max_diff(s.v(), end.v), 1e-10) << method.name;
+    EXPECT_GT(max_diff(end.q, rest.q), 1e-3) << method.name << ": the cloth should have moved";
+  }
+}
+
+// Zero rest lengths (linear springs, f = -k (x_a - x_b)): wb::Mesh takes them, and the given
+// driver agrees with the fast path's constant matrix, factorised once.
+TEST(FastPath, ZeroRestLengthClothMatchesTheGivenChapter7Driver) {
+  wb::Mesh cloth = small_cloth();
+  cloth.l0.setZero();
+  const wb::Scene scene(cloth, wb::top_corners(7, 6), g, 1.0 / 30);
+  wb::Simulation reference(scene);
+  const auto frames = reference.run(wb::rest_state(scene), 30, 30);
+  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  ASSERT_NE(s.stages().find("constant matrix"), std::string::npos) << s.stages();
+  s.run(30);
+  EXPECT_LT(max_diff(s.q(), frames.back().q), 1e-10);
+  EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
+}
+
 TEST(FastPath, EverySolverAndSkipGivesTheSameStates) {
   // the pattern rebuilt every step (the generic path) and CG to 1e-13 against LDL^T
   const wb::Mesh cloth = small_cloth();

@@ -18,7 +18,7 @@ namespace wb {
 struct Mesh {
   Eigen::MatrixXd X;   ///< #V by 3 vertex positions in the rest configuration
   Eigen::MatrixXi E;   ///< #E by 2 springs: row j holds the vertex indices (a, b) of spring j
-  Eigen::VectorXd l0;  ///< #E rest lengths, > 0
+  Eigen::VectorXd l0;  ///< #E rest lengths, >= 0 (0: a linear spring, f = -k (x_a - x_b) on a)
   Eigen::VectorXd k;   ///< #E stiffnesses, > 0
   Eigen::VectorXd m;   ///< #V vertex masses, > 0
 
@@ -28,8 +28,8 @@ struct Mesh {
 
 /// Throws std::invalid_argument naming the first problem: X not #V by 3 or not finite, fewer
 /// than 2 vertices, no spring, a spring index out of range, a spring from a vertex to itself,
-/// a spring listed twice, a spring of zero length in X, l0, k or m of the wrong size, not
-/// finite, or not > 0.
+/// a spring listed twice, a spring of zero length in X, l0, k or m of the wrong size or not
+/// finite, l0 < 0, k or m not > 0.
 void validate_mesh(const Mesh& mesh);
 
 /// q = (x_0, y_0, z_0, x_1, ...): the #V by 3 positions X as one 3#V vector.

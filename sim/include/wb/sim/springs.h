@@ -22,7 +22,7 @@
 namespace wb::sim {
 
 /// The springs of a mesh as plain arrays (structure of arrays). Rest lengths may be 0 here
-/// (a zero-rest-length spring is linear: f = -k (x_a - x_b)), which wb::Mesh does not allow.
+/// (a zero-rest-length spring is linear: f = -k (x_a - x_b)), as in wb::Mesh.
 struct SpringSet {
   std::vector<int> a, b;     ///< end points
   std::vector<double> l0;    ///< rest lengths, >= 0
