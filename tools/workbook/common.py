@@ -245,9 +245,11 @@ def build_log(args, what, env=None):
 
 
 def without_progress(log):
-    """A build log without the progress lines of the steps that worked."""
+    """A build log without the progress lines of the steps that worked and without the long
+    compiler command lines (the FAILED: line names the file; the compiler's messages stay)."""
     return [l for l in log if not (l.startswith("[") and "/" in l.split("]")[0]
-                                   and " -o " not in l and "FAILED" not in l)]
+                                   and " -o " not in l and "FAILED" not in l)
+            and not (" -o " in l and " -c " in l)]
 
 
 def run_with_progress(args, what):
