@@ -567,7 +567,8 @@ def diagnosis_in_handout(tool, handout, build, chapter):
     check(not list(handout.glob("tests/mutants/**/*.cpp")) and
           (handout / "chapters" / chapter.name / "mistakes.json").is_file(),
           "the handout ships chapters/NN/mistakes.json and no mutant")
-    mutant = next(iter(sorted((ROOT / "tests" / "mutants" / chapter.name).glob("force.*.cpp"))), None)
+    mutant = ROOT / "tests" / "mutants" / chapter.name / "force.wrong_sign.cpp"
+    mutant = mutant if mutant.is_file() else None
     target = handout / "chapters" / chapter.name / "force.cpp"
     if mutant is None or not target.is_file():
         check(False, f"{chapter.name} has a force exercise and a mutant of it")
