@@ -181,6 +181,10 @@ def check_signatures(chapter, mistakes, write):
     if write:
         path.write_text(fresh)
         return []
+    if not path.is_file():
+        say(f"    note: chapters/{chapter.name}/{diagnosis.FILE} does not exist yet, so check "
+            "cannot name this chapter's mistakes: run ./workbook verify --write-signatures")
+        return []
     committed = diagnosis.load(chapter.folder)
     same = len(committed) == len(mistakes) and all(
         a.name == b.name and a.description == b.description and set(a.tests) == set(b.tests) and
