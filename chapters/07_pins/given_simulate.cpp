@@ -110,10 +110,12 @@ Eigen::SparseMatrix<double> Simulation::stiffness(const VectorXd& q) const {
 }
 
 // The step's matrix, factorised once more with its pattern analysed once, must be positive
-// definite: LDL^T solves an indefinite one without complaint, and that step gains energy. The
-// projected Hessian makes -K positive semi-definite, so there is nothing to check.
-void Simulation::check_step_matrix(const Eigen::SparseMatrix<double>& K, long step) {
-  if (scene_.hessian == Hessian::projected) return;
+// definite: LDL^T solves an indefinite one without complaint, and that step gains energy. With
+// every spring stretched (l >= l0), and always with the projected Hessian, -K is positive
+// semi-definite and there is nothing to check.
+void Simulation::check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<double>& K,
+                                   long step) {
+  if (scene_.hessian == Hessian::projected || !any_spring_compressed(q)) return;
   const double dt = scene_.dt;
   const bool pinned = scene_.pinned.size() > 0;
   const Eigen::SparseMatrix<double> A =
@@ -126,6 +128,14 @@ void Simulation::check_step_matrix(const Eigen::SparseMatrix<double>& K, long st
     throw IndefiniteStep(step, dt, pivots, pinned ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
 }
 
+bool Simulation::any_spring_compressed(const VectorXd& q) const {
+  const Mesh& mesh = scene_.mesh;
+  for (Eigen::Index j = 0; j < mesh.springs(); ++j)
+    if (spring_length(q.segment<3>(3 * mesh.E(j, 0)), q.segment<3>(3 * mesh.E(j, 1))) < mesh.l0[j])
+      return true;
+  return false;
+}
+
 MeshState Simulation::step(const MeshState& s) {
   const Mesh& mesh = scene_.mesh;
   require_size("state q", s.q.size(), 3 * mesh.vertices());
@@ -133,7 +143,7 @@ MeshState Simulation::step(const MeshState& s) {
   const VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
                      gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
   const Eigen::SparseMatrix<double> K = stiffness(s.q);
-  check_step_matrix(K, steps_taken_ + 1);
+  check_step_matrix(s.q, K, steps_taken_ + 1);
   MeshState next = scene_.pinned.size() > 0
                        ? reduced_step(s.q, s.v, M_step_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)
                        : linearly_implicit_step(s.q, s.v, M_step_, K, f, scene_.dt);  // (eq. 6.7)

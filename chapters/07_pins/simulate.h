@@ -60,8 +60,9 @@ class Simulation {
   explicit Simulation(const Scene& scene);
 
   /// One step from s. Throws wb::IndefiniteStep, before taking it, when the step's matrix is
-  /// not positive definite (checked with the exact Hessian; the projected one is positive
-  /// definite by construction), and wb::Diverged when the new state is not finite.
+  /// not positive definite (checked with the exact Hessian when a spring is compressed: else,
+  /// and always with the projected Hessian, it is positive definite by construction), and
+  /// wb::Diverged when the new state is not finite.
   MeshState step(const MeshState& s);
   /// `steps` steps from `start`: the states at steps 0, every, 2 every, ... (start included).
   std::vector<MeshState> run(const MeshState& start, int steps, int every = 1);
@@ -73,7 +74,8 @@ class Simulation {
 
  private:
   Eigen::SparseMatrix<double> stiffness(const VectorXd& q) const;
-  void check_step_matrix(const Eigen::SparseMatrix<double>& K, long step);
+  bool any_spring_compressed(const VectorXd& q) const;
+  void check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<double>& K, long step);
 
   Scene scene_;
   Eigen::SparseMatrix<double> M_, M_step_, P_;  ///< M, (1 + dt alpha) M, P
