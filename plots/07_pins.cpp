@@ -44,11 +44,14 @@ constexpr int kNx = 15, kNy = 15;
 constexpr double kDt = 1.0 / 30;
 const wb::ClothStiffness kCloth{800.0, 200.0, 40.0};
 wb::Scene hanging_cloth() {
+  // The projected spring Hessian: with the exact one, compressed shear springs make this
+  // cloth's step matrix indefinite at step 6, and the driver stops (wb::IndefiniteStep).
   return wb::Scene(wb::grid_cloth(kNx, kNy, 1.0, 1.0, kCloth, 0.3), wb::top_corners(kNx, kNy),
-                   kGravity, kDt);
+                   kGravity, kDt, 0.0, wb::Hessian::projected);
 }
 std::string cloth_parameters() {
-  return "15 x 15 cloth, 1 m, 0.3 kg, k = 800/200/40 (structural/shear/bend), dt = 1/30 s";
+  return "15 x 15 cloth, 1 m, 0.3 kg, k = 800/200/40 (structural/shear/bend), dt = 1/30 s, "
+         "projected spring Hessian";
 }
 
 std::string mesh_dir() {
@@ -138,7 +141,7 @@ WB_FIGURE(obj_cloth, 7, "a hexagonal cloth read from data/meshes/hexagon_cloth.o
     (mesh.X.rowwise() - corner).rowwise().squaredNorm().minCoeff(&best);
     pinned[c] = static_cast<int>(best);
   }
-  wb::Simulation sim(wb::Scene(mesh, pinned, kGravity, kDt));
+  wb::Simulation sim(wb::Scene(mesh, pinned, kGravity, kDt, 0.0, wb::Hessian::projected));
   const wb::MeshState start = wb::rest_state(sim.scene());
   const auto frames = sim.run(start, 90, 90);  // 3 s
   ctx.data_blocks("obj_cloth", {segments(mesh, start.q, mesh.springs()),
