@@ -138,7 +138,7 @@ WB_TEST(SpringHessian, IsSymmetric, 1, "spring_hessian") {
       wb::spring_hessian({0.3, -0.2, 1.1}, {1.4, 0.9, -0.6}, 0.8, 40.0)));
   for (const auto& c : wb::test::spring_cases()) {
     const Eigen::MatrixXd H = wb::spring_hessian(c.x0, c.x1, c.l0, c.k);
-    EXPECT_TRUE(matrices_near("transpose of d2V/dq2, spring " + c.name, H, H.transpose(), 1e-12,
+    EXPECT_TRUE(matrices_agree("transpose of d2V/dq2, spring " + c.name, H, H.transpose(), 1e-12,
                               "second derivatives commute: the Hessian equals its transpose"));
   }
 }

@@ -12,6 +12,7 @@
 
 using wb::test::matrices_agree;
 using wb::test::matrices_near;
+using wb::test::near;
 using wb::test::same_answer_twice;
 
 namespace {
@@ -36,8 +37,10 @@ WB_TEST(SelectionMatrix, PicksTheFreeCoordinatesInOrder, 2, "selection_matrix") 
   const Eigen::SparseMatrix<double> P = wb::selection_matrix(n, pinned);
   EXPECT_TRUE(same_answer_twice("P for n = 5, pinned {1, 3}, built twice", Eigen::MatrixXd(P),
                                 Eigen::MatrixXd(wb::selection_matrix(n, pinned))));
-  ASSERT_EQ(P.rows(), 9) << kShapeHint << " (n = 5, pinned {1, 3}: 9 x 15)";
-  ASSERT_EQ(P.cols(), 15) << kShapeHint << " (n = 5, pinned {1, 3}: 9 x 15)";
+  ASSERT_TRUE(near("rows of P for n = 5, pinned {1, 3} (9 x 15)", 9,
+                   static_cast<double>(P.rows()), 0, kShapeHint));
+  ASSERT_TRUE(near("columns of P for n = 5, pinned {1, 3} (9 x 15)", 15,
+                   static_cast<double>(P.cols()), 0, kShapeHint));
   EXPECT_TRUE(matrices_near("P for n = 5, pinned vertices {1, 3}",
                             Eigen::MatrixXd(wb::test::selection_in_test(n, pinned)),
                             Eigen::MatrixXd(P), 0.0,
@@ -54,8 +57,11 @@ WB_TEST(SelectionMatrix, TimesItsTransposeIsTheIdentity, 1, "selection_matrix") 
     const int n = 7;
     const Eigen::SparseMatrix<double> P = wb::selection_matrix(n, pinned);
     const auto free = static_cast<Eigen::Index>(3 * (n - pinned.size()));
-    ASSERT_EQ(P.rows(), free) << kShapeHint;
-    ASSERT_EQ(P.cols(), 3 * n) << kShapeHint;
+    const std::string pinned_text = std::to_string(pinned.size()) + " of 7 vertices pinned";
+    ASSERT_TRUE(near("rows of P, " + pinned_text, static_cast<double>(free),
+                     static_cast<double>(P.rows()), 0, kShapeHint));
+    ASSERT_TRUE(near("columns of P, " + pinned_text, 3.0 * n, static_cast<double>(P.cols()), 0,
+                     kShapeHint));
     const std::string name = std::to_string(pinned.size()) + " of 7 vertices pinned";
     EXPECT_TRUE(matrices_near("P P^T, " + name, Eigen::MatrixXd::Identity(free, free),
                               Eigen::MatrixXd(P * P.transpose()), 0.0,

@@ -13,14 +13,16 @@
 #include <algorithm>
 #include <cmath>
 
+using wb::test::agree_rel;
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
 WB_TEST(SpringLength, ScalesWithThePointsAndObeysTheTriangleInequality, 1, "spring_length") {
   const Eigen::Vector3d a(0.4, -1.3, 2.2), b(-0.9, 0.6, -0.5), c(1.7, 0.2, 0.8);
   for (double s : {-2.5, 0.3})
-    EXPECT_TRUE(near_rel("l(s a, s b) against |s| l(a, b) for s = " + fmt(s),
+    EXPECT_TRUE(agree_rel("l(s a, s b) against |s| l(a, b) for s = " + fmt(s),
                          std::abs(s) * wb::spring_length(a, b), wb::spring_length(s * a, s * b),
                          1e-14, 1e-12, "the length is a norm of x1 - x0: every coordinate counts"));
   EXPECT_LE(wb::spring_length(a, c), wb::spring_length(a, b) + wb::spring_length(b, c) + 1e-14)
@@ -33,7 +35,7 @@ WB_TEST(SpringPotentialEnergy, IsEvenInTheStrain, 1, "spring_potential_energy") 
   for (double d : {0.25, 0.9}) {
     const double longer = wb::spring_potential_energy(x0, x0 + (l0 + d) * u, l0, k);
     const double shorter = wb::spring_potential_energy(x0, x0 + (l0 - d) * u, l0, k);
-    EXPECT_TRUE(near_rel("V at l = l0 + " + fmt(d) + " against l = l0 - " + fmt(d) +
+    EXPECT_TRUE(agree_rel("V at l = l0 + " + fmt(d) + " against l = l0 - " + fmt(d) +
                              " (l0 = 1.6, k = 13)", longer, shorter, 1e-12, 1e-12,
                          "V = k/2 (l - l0)^2 depends on the strain l - l0 squared"));
     EXPECT_TRUE(near_rel("V at l = l0 + " + fmt(d), 0.5 * k * d * d, longer, 1e-12, 1e-12,
@@ -88,10 +90,10 @@ WB_TEST(SpringHessian, HasEigenvaluesTwoKTwiceKTimesOneMinusL0OverLAndZero, 2, "
 WB_TEST(GravityGradient, IsTheSameEverywhereAndScalesWithTheMass, 1, "gravity_gradient") {
   const Eigen::Vector3d g(-0.4, 0.7, -9.6);
   const Eigen::Vector3d here(0.0, 1.0, 2.0), there(-5.0, 3.5, -8.0);
-  EXPECT_TRUE(matrices_near("dV_g/dx at (-5, 3.5, -8) against (0, 1, 2), m = 1.3",
+  EXPECT_TRUE(matrices_agree("dV_g/dx at (-5, 3.5, -8) against (0, 1, 2), m = 1.3",
                             wb::gravity_gradient(here, 1.3, g), wb::gravity_gradient(there, 1.3, g),
                             1e-14, "V_g = -m g^T x is linear in x: its gradient is constant"));
-  EXPECT_TRUE(matrices_near("dV_g/dx for m = 3.9 against 3 times m = 1.3",
+  EXPECT_TRUE(matrices_agree("dV_g/dx for m = 3.9 against 3 times m = 1.3",
                             3 * wb::gravity_gradient(here, 1.3, g),
                             wb::gravity_gradient(here, 3.9, g), 1e-13,
                             "the weight m g is proportional to the mass"));

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
 
@@ -47,7 +48,7 @@ WB_TEST(AssembleForces, CarryNoNetTorqueAndTurnWithARotation, 2, "assemble_force
     Rq.segment<3>(3 * i) = R * q.segment<3>(3 * i);
     Rf.segment<3>(3 * i) = R * f.segment<3>(3 * i);
   }
-  EXPECT_TRUE(matrices_near("forces of the rotated cloth against the rotated forces", Rf,
+  EXPECT_TRUE(matrices_agree("forces of the rotated cloth against the rotated forces", Rf,
                             wb::assemble_forces(Rq, cloth.E, cloth.l0, cloth.k), 1e-11,
                             "spring forces depend on the relative positions only"));
 }
@@ -85,6 +86,6 @@ WB_TEST(LinearlyImplicitStep, KeepsTheTotalMomentumOfInternalForces, 1, "linearl
                             momentum(M * v), momentum(M * next.v), 1e-11,
                             "the spring forces sum to zero and K's columns too, so (M - dt^2 K) "
                             "v+ = M v + dt f keeps the momentum: M multiplies v on the right"));
-  EXPECT_TRUE(matrices_near("q+ - q against dt v+", dt * next.v, next.q - q, 1e-12,
+  EXPECT_TRUE(matrices_agree("q+ - q against dt v+", dt * next.v, next.q - q, 1e-12,
                             "q+ = q + dt v+"));
 }

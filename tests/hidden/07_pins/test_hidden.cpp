@@ -14,6 +14,7 @@
 #include <cmath>
 
 using wb::test::fmt;
+using wb::test::matrices_agree;
 using wb::test::matrices_near;
 
 namespace {
@@ -42,11 +43,11 @@ WB_TEST(PinnedPositions, IsALinearProjection, 1, "pinned_positions") {
   const Eigen::SparseMatrix<double> P = wb::test::selection_in_test(5, pinned);
   const Eigen::VectorXd q1 = wavy(15, 0.2), q2 = wavy(15, 1.9);
   const Eigen::VectorXd b1 = wb::pinned_positions(q1, P);
-  EXPECT_TRUE(matrices_near("b(b(q)): b of the pinned positions themselves", b1,
+  EXPECT_TRUE(matrices_agree("b(b(q)): b of the pinned positions themselves", b1,
                             wb::pinned_positions(b1, P), 1e-14,
                             "b keeps the pinned coordinates and zeroes the free ones: doing it "
                             "twice changes nothing"));
-  EXPECT_TRUE(matrices_near("b(q1 - 2.5 q2) against b(q1) - 2.5 b(q2)",
+  EXPECT_TRUE(matrices_agree("b(q1 - 2.5 q2) against b(q1) - 2.5 b(q2)",
                             b1 - 2.5 * wb::pinned_positions(q2, P),
                             wb::pinned_positions(q1 - 2.5 * q2, P), 1e-13,
                             "b = q - P^T P q is linear in q"));
@@ -91,7 +92,7 @@ WB_TEST(ReducedStep, IsTheFullImplicitStepWithoutPinsAndIgnoresPinnedVelocities,
   for (int c : wb::test::coordinates(n, pinned, false)) v_rest[c] = 0;
   const wb::MeshState clean = wb::reduced_step(q, v_rest, M, K, f, P, dt);
   const wb::MeshState dirty = wb::reduced_step(q, v, M, K, f, P, dt);
-  EXPECT_TRUE(matrices_near("v+ with non-zero velocities at the pins against zero ones "
+  EXPECT_TRUE(matrices_agree("v+ with non-zero velocities at the pins against zero ones "
                             "(vertices 0 and 8 pinned)", clean.v, dirty.v, 1e-10,
                             "the reduced system sees P M v only: a pinned coordinate's velocity "
                             "never enters, and v+ = P^T v^ is zero there"));

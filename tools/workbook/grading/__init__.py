@@ -72,8 +72,8 @@ or patches the harness in memory, can still forge a pass; so can one who reimple
 oracle of a test (GSL reference runs, closed forms) to compute the expected numbers, which is
 more work than the exercise. Checks written with plain EXPECT_LT / ASSERT_EQ are decided by the
 report alone; a test whose every check is of that kind can be forged like before, and
-`verify` lists them ("decided_by_report_only"; in chapters 3 and 4 the energy-grows-at-every-
-step and stability-bound tests, 1-3 points each). Such code is in the submitted source for anyone to read. Hidden tests run inside the
+`verify` lists them ("decided_by_report_only": 11 of the 138 graded tests, in chapters 3, 4,
+6 and 7: energy that grows or decays at every step, stability bounds, a cloth that settles). Such code is in the submitted source for anyone to read. Hidden tests run inside the
 student's process, so their failure messages can be observed by that process (without their
 expected values).
 
