@@ -62,6 +62,15 @@ deb $mirror bookworm-updates main
 deb ${mirror}-security bookworm-security main
 EOF
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# This machine's CA bundle, for Node in the chroot: where the registries are reached through a
+# proxy with a CA of its own (npm then fails with SELF_SIGNED_CERT_IN_CHAIN), the chroot must
+# trust what the host trusts. A real bare Debian needs nothing of the kind.
+host_ca=""
+if [[ -f /etc/ssl/certs/ca-certificates.crt ]]; then
+  mkdir -p "$root/etc/ssl"
+  cp /etc/ssl/certs/ca-certificates.crt "$root/etc/ssl/host-ca.crt"
+  host_ca=NODE_EXTRA_CA_CERTS=/etc/ssl/host-ca.crt
+fi
 mount_into -t proc proc "$root/proc"
 mount_into --rbind /sys "$root/sys"
 mount_into --rbind /dev "$root/dev"
@@ -80,7 +89,7 @@ for command in figures test; do
   echo "== CI=true ./workbook $command   (output in $log)"
   start=$SECONDS
   if chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-       LANG=C.UTF-8 CI=true /bin/bash -c "cd /work/workbook && ./workbook $command" >>"$log" 2>&1; then
+       LANG=C.UTF-8 CI=true $host_ca /bin/bash -c "cd /work/workbook && ./workbook $command" >>"$log" 2>&1; then
     result[$command]=passed
   else
     result[$command]="FAILED (exit $?)"
