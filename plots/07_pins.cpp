@@ -56,7 +56,7 @@ std::string cloth_parameters() {
 
 std::string mesh_dir() {
   if (const char* dir = std::getenv("WB_MESH_DIR")) return dir;
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "data" / "meshes").string();
+  return std::string(WB_DATA_DIR) + "/meshes";
 }
 
 }  // namespace

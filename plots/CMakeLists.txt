@@ -11,6 +11,8 @@ add_library(wb_figures OBJECT ${figure_src} figure.cpp)
 target_include_directories(wb_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GNUPLOT_IOSTREAM_INCLUDE})
 target_link_libraries(wb_figures PUBLIC wb_common Boost::iostreams Boost::filesystem
                       PRIVATE wb_warnings)
+# data/ by its absolute path: __FILE__ is relative under ccache's base_dir, so it cannot say.
+target_compile_definitions(wb_figures PRIVATE WB_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 foreach(mode reference student)
   wb_all_libraries(${mode} libs)
   add_executable(figures_${mode} figures_main.cpp $<TARGET_OBJECTS:wb_figures>)
