@@ -9,7 +9,6 @@
 #include "wb/scene.h"
 
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
