@@ -41,10 +41,6 @@ def register(sub):
                    help="a student's workbook folder, or a folder of exercise files")
     p.add_argument("--results", metavar="FILE", help="where to write results.json")
     add_common(p)
-    p.add_argument("--report", metavar="DIR",
-                   help="also write the class-wide mistake report into DIR: per exercise how "
-                   "many submissions showed each diagnosed mistake, how many failed "
-                   "undiagnosed, and a bar chart of the most common mistakes")
     p.add_argument("-j", "--jobs", type=int, default=None, help="parallel builds and tests")
     p.add_argument("--prepare-only", action="store_true",
                    help="only build the reference side into --cache (the Gradescope image "
@@ -63,6 +59,10 @@ def register(sub):
                    help="where each student's results.json goes (default: beside the CSV, in "
                         "NAME-results/)")
     add_common(p)
+    p.add_argument("--report", metavar="DIR",
+                   help="also write the class-wide mistake report into DIR: per exercise how "
+                   "many submissions showed each diagnosed mistake, how many failed "
+                   "undiagnosed, and a bar chart of the most common mistakes")
     p.add_argument("-j", "--jobs", type=int, default=None,
                    help="submissions whose tests run at the same time (default: the number "
                         "of cores); builds take turns in one shared build")
