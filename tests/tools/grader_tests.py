@@ -191,6 +191,7 @@ def own_processes(name):
 
 
 def cmd_hardening(args):
+    report = Path(args.out) / "mistakes"
     server = Server()
     context = {"PORT": server.port, "ROOT": ROOT, "CACHE": Path(args.cache).resolve(),
                "TOKEN": "wbfb" + secrets.token_hex(4)}
@@ -200,7 +201,8 @@ def cmd_hardening(args):
     start = time.monotonic()
     try:
         proc = wb("grade-all", subs, "--gradebook", Path(args.out) / "grades.csv", "--cache",
-                  args.cache, "--timeout", TIMEOUT, "--chapters", *chosen, "-j", 2)
+                  args.cache, "--timeout", TIMEOUT, "--chapters", *chosen, "-j", 2,
+                  "--report", report)
     finally:
         server.stop()
     context = {k: str(v) for k, v in context.items()}
@@ -217,6 +219,14 @@ def cmd_hardening(args):
     with open(Path(args.out) / "grades.csv") as f:
         rows = list(csv.reader(f))
     check(len(rows) == n + 1, f"the gradebook has a header and one row per case ({len(rows) - 1})")
+    # The class-wide mistake report: several cases compute f = +k q (e, o, p), a catalogued
+    # mistake, whatever else they try.
+    table = (report / "mistakes.csv").read_text() if (report / "mistakes.csv").is_file() else ""
+    check(any(r[2] == "wrong_sign" and int(r[3]) >= 2 for r in csv.reader(table.splitlines()[1:])),
+          "the mistake report counts force's wrong_sign in the submissions that make it")
+    check(all((report / f).is_file() and (report / f).stat().st_size > 0
+              for f in ("mistakes.md", "mistakes.png", "mistakes.svg", "undiagnosed.csv")),
+          "the mistake report has its table, its counts and its bar chart (PNG, SVG)")
     return finish()
 
 

@@ -152,6 +152,22 @@ def show(values, limit=6):
     return text if len(values) == 1 else f"[{text}]"
 
 
+def with_trusted_expectations(observed, trusted):
+    """The student's observations as the grader reads them: each check's expected value (which
+    a graded run withholds) and its verdict taken from the trusted run, not from the student's
+    process. Relations keep their own two sides."""
+    by_key = {t.key: t for t in trusted}
+    for o in observed:
+        t = by_key.get(o.key)
+        if t is None:
+            continue
+        if not t.relation:
+            o.expected, o.expected_rows = t.expected, t.expected_rows
+        o.predicate, o.tol, o.floor, o.hint = t.predicate, t.tol, t.floor, t.hint
+        o.passed = agrees(t, o)
+    return observed
+
+
 def restore_expected(message, trusted, observed):
     """A graded run's failure message with the trusted run's expected values put back where
     the test process withheld them ("label: expected (withheld), got ...")."""
