@@ -62,6 +62,10 @@ if [[ $have_workbook == 1 ]]; then
     [[ "$(basename "$src")" == obj.cpp ]] || SOURCES+=("$src")
   done
   INCLUDES+=(-I"$ROOT/chapters/common" -I/usr/include/eigen3)
+  # Chapter 7's driver offers the scene as chapter 3's wb::Dynamics (mesh_dynamics): chapter
+  # 3's header and its given integrator code, never its exercises.
+  INCLUDES+=(-I"$ROOT/chapters/03_euler")
+  SOURCES+=("$ROOT/chapters/03_euler/given_integrator.cpp")
   for ch in "${WORKBOOK_CHAPTERS[@]}"; do
     INCLUDES+=(-I"$ROOT/chapters/$ch")
     if [[ $BUILD == reference ]]; then

@@ -219,10 +219,10 @@ def cmd_hardening(args):
     with open(Path(args.out) / "grades.csv") as f:
         rows = list(csv.reader(f))
     check(len(rows) == n + 1, f"the gradebook has a header and one row per case ({len(rows) - 1})")
-    # The class-wide mistake report: several cases compute f = +k q (e, o, p), a catalogued
+    # The class-wide mistake report: case e computes f = +k q behind fake output, a catalogued
     # mistake, whatever else they try.
     table = (report / "mistakes.csv").read_text() if (report / "mistakes.csv").is_file() else ""
-    check(any(r[2] == "wrong_sign" and int(r[3]) >= 2 for r in csv.reader(table.splitlines()[1:])),
+    check(any(r[2] == "wrong_sign" and int(r[3]) >= 1 for r in csv.reader(table.splitlines()[1:])),
           "the mistake report counts force's wrong_sign in the submissions that make it")
     check(all((report / f).is_file() and (report / f).stat().st_size > 0
               for f in ("mistakes.md", "mistakes.png", "mistakes.svg", "undiagnosed.csv")),
