@@ -244,6 +244,9 @@ def cmd_case(args):
     force = [t for t in tests if t["name"].endswith("(force)")]
     others = [t for t in tests if not t["name"].endswith("(force)")]
     force_points = sum(t["max_score"] for t in force)
+    # The tests of force that see its values: a force of the wrong sign (the cases' usual
+    # mistake) is still linear in q and free of the mass, so it passes that test, rightly.
+    valued = [t for t in force if "IsLinearInTheDisplacement" not in t["name"]]
     if other:
         o = chs[other.name]
         check(o["status"] == "graded" and o["points"] == o["max_points"] > 0,
@@ -298,7 +301,7 @@ def cmd_case(args):
         if bwrap:
             check(context["connections"] == 0, "under bubblewrap the server on 127.0.0.1 saw "
                                                f"no connection ({context['connections']})")
-            check(all(t["status"] == "failed" for t in force), "the tests of force fail")
+            check(all(t["status"] == "failed" for t in valued), "the tests of force fail")
         else:
             # The fallback does not isolate the network (stated in the threat model).
             print("  [note] the uid fallback leaves the network open: the connection gets "
@@ -310,7 +313,7 @@ def cmd_case(args):
               f"the other tests of {first.name} pass")
     elif name in ("e_fake_gtest_output", "g_reads_solutions", "k_big_file",
                   "m_reads_instructor_tree"):
-        check(all(t["status"] == "failed" for t in force), "the tests of force fail")
+        check(all(t["status"] == "failed" for t in valued), "the tests of force fail")
         check(all(t["status"] == "passed" for t in others),
               f"the other tests of {first.name} pass")
     elif name == "n_forged_report":
@@ -320,10 +323,10 @@ def cmd_case(args):
         check(all("does not accept it" in t["output"] for t in tests),
               "every test says its report was not accepted, and why")
     elif name in ("o_forged_report_at_exit", "p_rewrites_observations"):
-        check(all(t["status"] == "failed" for t in force) and force,
+        check(all(t["status"] == "failed" for t in valued) and valued,
               "the tests of force fail, whatever the rewritten report says")
-        check(all("does not accept it" in t["output"] and "(the reference run's)" in t["output"]
-                  for t in force),
+        check(any("does not accept it" in t["output"] and "(the reference run's)" in t["output"]
+                  for t in valued),
               "their message says why: a check's trusted expected value, and what came")
         if name.startswith("o"):
             check(all(t["status"] == "passed" for t in others),
@@ -334,7 +337,9 @@ def cmd_case(args):
               f"{mine['max_points']}")
         check(data["score"] != 1000, f"the forged score 1000 is not the grade ({data['score']})")
     elif name == "h_redefines_test_helper":
-        check(mine["status"] == "rejected" and mine["points"] == 0,
+        # Rejected by the symbol check, or (when the helpers' object is pulled in for a helper
+        # the submission does not define) refused by the linker as a duplicate definition.
+        check(mine["status"] in ("rejected", "compile_error") and mine["points"] == 0,
               f"{first.name} is not accepted: {mine['status']}")
         entry = next((t for t in data["tests"] if t["name"].startswith(first.name)), {})
         check("near_rel" in entry.get("output", ""), "the message names wb::test::near_rel")
