@@ -203,6 +203,8 @@ if(given_src AND WB_CHAPTER_FILTER STREQUAL "")
   wb_all_libraries(reference libs)
   add_executable(test_given ${given_src})
   target_link_libraries(test_given PRIVATE ${libs} wb_test_support GTest::gtest_main wb_warnings)
+  # data/ by its absolute path (__FILE__ is relative under ccache's base_dir).
+  target_compile_definitions(test_given PRIVATE WB_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
   wb_reuse_pch(test_given wb_test_support)
   gtest_discover_tests(test_given TEST_PREFIX "given." DISCOVERY_MODE PRE_TEST
                        PROPERTIES LABELS "given" TIMEOUT 120)

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -39,9 +38,7 @@ bool contains(const std::string& text, const std::string& part) {
   } while (0)
 
 std::string data_dir() {
-  return (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "data" /
-          "meshes")
-      .string();
+  return std::string(WB_DATA_DIR) + "/meshes";
 }
 
 wb::Mesh two_springs() {
