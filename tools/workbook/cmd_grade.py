@@ -166,6 +166,8 @@ def run_grade(args):
             raise WorkbookError("--prepare-only needs --cache DIR (where to keep the build)")
         slot = Slot(args.cache, jobs=jobs)
         manifests = prepare(slot, chosen, configured_for(chosen, True))
+        with slot.locked():
+            grading.prepare_trusted(slot, chosen, manifests, jobs)
         say(f"prepared {args.cache}: {sum(len(t) for t in manifests.values())} graded tests in "
             f"{len(manifests)} chapter(s)")
         return 0

@@ -87,12 +87,13 @@ def demangle(names):
     return dict(zip(names, pretty)) if len(pretty) == len(names) else {n: n for n in names}
 
 
-def interposed_symbols(student_objects, trusted_program, own_reference_objects):
-    """[(object, symbol, what it shadows)] for the student's definitions that would replace
-    one of the test program's own. `trusted_program` is the same tests linked with the
-    reference (so it holds everything the student's program links but the student's code);
+def trusted_symbols(trusted_program, own_reference_objects):
+    """{mangled name: nm type}: what the test program defines besides the exercises.
+    `trusted_program` is the tests linked with the reference (so it holds everything the
+    student's program links but the student's code), with the shared libraries it loads;
     `own_reference_objects` are the reference's objects of the exercises themselves, whose
-    symbols the student is of course expected to define."""
+    symbols the student is of course expected to define. The same for every submission:
+    Slot.trusted_symbols keeps it."""
     trusted = defined_symbols(trusted_program)
     for lib in shared_libraries(trusted_program):
         for name, kind in defined_symbols(lib, dynamic=True).items():
@@ -100,7 +101,12 @@ def interposed_symbols(student_objects, trusted_program, own_reference_objects):
     expected = {}
     for obj in own_reference_objects:
         expected.update(defined_symbols(obj))
-    trusted = {n: k for n, k in trusted.items() if n not in expected}
+    return {n: k for n, k in trusted.items() if n not in expected}
+
+
+def interposed_symbols(student_objects, trusted):
+    """[(object, symbol, what it shadows)] for the student's definitions that would replace
+    one of the test program's own (`trusted`, from trusted_symbols)."""
     bad = []
     for obj in student_objects:
         for name, kind in defined_symbols(obj).items():

@@ -119,14 +119,27 @@ def check_objects(slot, chapter):
         reasons.append(f"{Path(obj).name[:-2]} includes {shown}, which is not part of the "
                        "workbook you were given: include only your chapter's headers, "
                        "chapters/common and the standard library or Eigen")
-    reference = [checks.object_path(slot.build, f"wb_{chapter.name}_reference",
-                                    f"solutions/{chapter.name}/{e.file}") for e in chapter.exercises]
-    for obj, symbol, what in checks.interposed_symbols(
-            objects, slot.reference_program(chapter), [r for r in reference if r.is_file()]):
+    for obj, symbol, what in checks.interposed_symbols(objects, trusted_symbols(slot, chapter)):
         reasons.append(f"{Path(obj).name[:-2]} defines {symbol}, which belongs to {what}; "
                        "the tests would call yours instead. Rename it, or make it static / put "
                        "it in an unnamed namespace")
     return "\n".join(reasons)
+
+
+def trusted_symbols(slot, chapter):
+    """What the chapter's test program defines besides the exercises (kept in the slot)."""
+    reference = [checks.object_path(slot.build, f"wb_{chapter.name}_reference",
+                                    f"solutions/{chapter.name}/{e.file}") for e in chapter.exercises]
+    return slot.trusted_symbols(chapter, [r for r in reference if r.is_file()])
+
+
+def prepare_trusted(slot, chosen, manifests, jobs):
+    """Makes the trusted side that every submission is judged against (the reference run's
+    observations, the test programs' own symbols) ahead of the first submission: Gradescope's
+    image does it once in setup.sh, not once per student."""
+    for ch in chosen:
+        slot.trusted_observations(ch, manifests[ch.name], jobs)
+        trusted_symbols(slot, ch)
 
 
 def build(sub_files, slot, chosen, manifests, options, box, say):

@@ -28,6 +28,7 @@ import os
 import pwd
 import resource
 import secrets
+import select
 import shutil
 import signal
 import subprocess
@@ -51,14 +52,40 @@ ISOLATION_ENV = "WB_GRADER_ISOLATION"   # auto (default) | bwrap | uid (the fall
 # ---------------------------------------------------------------- user ids
 
 def _uid_has_processes(uid):
+    """Does any live process run as `uid`? A zombie does not count: it runs nothing and holds
+    nothing but its pid. Zombies of `uid` that are our own children are reaped on the way:
+    bubblewrap's init inside the sandbox outlives bwrap for a moment and, with the grader as
+    child subreaper (see _become_subreaper), is reparented to us; otherwise it would wait for
+    the machine's init, which may reap slowly (seconds) or never (a container's pid 1)."""
+    me = str(os.getpid())
     for entry in os.scandir("/proc"):
-        if entry.name.isdigit():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if entry.stat().st_uid != uid:
+                continue
+            with open(f"/proc/{entry.name}/stat") as f:
+                state, parent = f.read().rsplit(")", 1)[1].split()[:2]
+        except OSError:
+            continue        # gone meanwhile
+        if state not in "ZX":
+            return True
+        if parent == me:
             try:
-                if entry.stat().st_uid == uid:
-                    return True
-            except OSError:
+                os.waitpid(int(entry.name), os.WNOHANG)
+            except ChildProcessError:
                 pass
     return False
+
+
+def _become_subreaper():
+    """Orphaned descendants of the grader (bubblewrap's init) are reparented to the grader,
+    which reaps them (Linux prctl PR_SET_CHILD_SUBREAPER; a no-op elsewhere)."""
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(36, 1, 0, 0, 0)   # PR_SET_CHILD_SUBREAPER
+    except (OSError, AttributeError):
+        pass
 
 
 class UserId:
@@ -67,10 +94,14 @@ class UserId:
 
     _local = set()
     _lock = threading.Lock()
+    _subreaper = False
 
     def __init__(self):
         if not ISOLATED:
             raise RuntimeError("only root can switch user ids")
+        if not UserId._subreaper:
+            _become_subreaper()
+            UserId._subreaper = True
         UID_LOCKS.mkdir(mode=0o700, exist_ok=True)
         st = UID_LOCKS.stat()
         if st.st_uid != 0 or st.st_mode & 0o077:
@@ -101,18 +132,17 @@ class UserId:
                            f"{UID_RANGE.start}-{UID_RANGE.stop - 1}")
 
     def kill_all(self):
-        """SIGKILL to every process of this uid (sent as the uid itself)."""
+        """SIGKILL to every process of this uid (sent as the uid itself). Under bubblewrap the
+        PID namespace has already killed them all when the sandbox's init ended (no process can
+        leave its namespace), so a uid with no live process left needs nothing sent; without
+        bubblewrap the kill comes first, since a process that forks and exits over and over
+        can slip through a scan of /proc (nor while isolation() is still being decided)."""
         uid = self.uid
+        if _isolation is not None and _isolation.bwrap and not _uid_has_processes(uid):
+            return
 
-        def as_uid_kill():
-            _drop(uid)
-            try:
-                os.kill(-1, signal.SIGKILL)   # Linux: every process we may signal, but us
-            except ProcessLookupError:
-                pass
         for _ in range(3):
-            subprocess.run(["/bin/true"], preexec_fn=as_uid_kill, stdin=subprocess.DEVNULL,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            _kill_as(uid)
             if not _uid_has_processes(uid):
                 return
             time.sleep(0.05)
@@ -128,6 +158,20 @@ class UserId:
 
     def __exit__(self, *exc):
         self.release()
+
+
+def _kill_as(uid):
+    """kill(-1, SIGKILL) from a child that has become `uid`: every process of the uid dies (but
+    the child). A bare fork, not subprocess's preexec_fn plus an exec: a few ms, not 30-60."""
+    pid = os.fork()
+    if pid == 0:
+        try:
+            _drop(uid)
+            os.kill(-1, signal.SIGKILL)
+        except BaseException:
+            pass
+        os._exit(0)
+    os.waitpid(pid, 0)
 
 
 def _drop(uid):
@@ -271,6 +315,26 @@ def isolation():
         return _isolation
 
 
+def _wait_for(proc, timeout):
+    """True when `proc` ended within `timeout` seconds. Waits on a pidfd (Linux >= 5.3), which
+    wakes at the exit itself; Popen.wait(timeout) polls with sleeps of up to 50 ms, which a
+    grader running hundreds of short tests pays on every one."""
+    try:
+        fd = os.pidfd_open(proc.pid)
+    except (AttributeError, OSError):
+        try:
+            proc.wait(timeout=timeout)
+            return True
+        except subprocess.TimeoutExpired:
+            return False
+    try:
+        poller = select.poll()
+        poller.register(fd, select.POLLIN)
+        return bool(poller.poll(max(0, timeout) * 1000))
+    finally:
+        os.close(fd)
+
+
 def _kill_group(pid):
     try:
         os.killpg(pid, signal.SIGKILL)
@@ -408,13 +472,10 @@ class TestBox:
                                        FILE_LIMIT, 64))
             finally:
                 os.close(out_fd)
-            timed_out = False
-            try:
-                code = proc.wait(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                timed_out = True
+            timed_out = not _wait_for(proc, timeout)
+            if timed_out:
                 _kill_group(proc.pid)
-                code = proc.wait()
+            code = proc.wait()
             seconds = time.monotonic() - start
             _kill_group(proc.pid)
             if user:

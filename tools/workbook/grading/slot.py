@@ -30,7 +30,7 @@ import tempfile
 from pathlib import Path
 
 from ..common import ROOT, WorkbookError, build_log, cache_values, without_progress
-from . import sandbox
+from . import checks, sandbox
 
 # sim/ and tests/sim/ belong to the benchmarks: only bench/CMakeLists.txt adds them, and the
 # top-level CMakeLists.txt adds bench/ only if it exists, so the graded build never needs them.
@@ -175,6 +175,7 @@ class Slot:
         self.src, self.build, self.cc = self.path / "src", self.path / "build", self.path / "cc"
         self.jobs = jobs
         self.skeleton = {}
+        self._digests = {}   # reference program -> ((path, mtime), sha256 prefix)
 
     @contextlib.contextmanager
     def locked(self):
@@ -258,8 +259,7 @@ class Slot:
         program and kept in the slot under the program's hash."""
         from .. import observations, runner
         program = self.reference_program(chapter)
-        digest = hashlib.sha256(program.read_bytes()).hexdigest()[:20]
-        cache = self.path / "trusted" / f"{chapter.name}-{digest}.jsonl"
+        cache = self._trusted_file(chapter, "jsonl")
         if cache.is_file():
             return observations.read(cache)
         outcomes = runner.run_all(program, tests, jobs=jobs, observe=True)
@@ -271,6 +271,26 @@ class Slot:
         trusted = {o.test.name: o.observations for o in outcomes}
         observations.write(cache, trusted)
         return trusted
+
+    def trusted_symbols(self, chapter, reference_objects):
+        """checks.trusted_symbols of the chapter's reference program (nm over the program and
+        its shared libraries: seconds), made once per reference program and kept in the slot."""
+        cache = self._trusted_file(chapter, "symbols.json")
+        if cache.is_file():
+            return json.loads(cache.read_text())
+        symbols = checks.trusted_symbols(self.reference_program(chapter), reference_objects)
+        cache.parent.mkdir(mode=0o700, exist_ok=True)
+        cache.write_text(json.dumps(symbols))
+        return symbols
+
+    def _trusted_file(self, chapter, suffix):
+        """slot/trusted/NN_name-HASH.SUFFIX, HASH that of the reference program: what was made
+        from one reference build is never read for another."""
+        program = self.reference_program(chapter)
+        key = (program, program.stat().st_mtime_ns)
+        if self._digests.get(program, (None,))[0] != key:
+            self._digests[program] = (key, hashlib.sha256(program.read_bytes()).hexdigest()[:20])
+        return self.path / "trusted" / f"{chapter.name}-{self._digests[program][1]}.{suffix}"
 
     def manifest(self, chapter):
         from .. import runner
