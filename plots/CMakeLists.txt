@@ -7,10 +7,12 @@ foreach(ch ${WB_CHAPTERS})  # plots/NN_name.cpp draws chapter NN_name's figures
     list(APPEND figure_src ${CMAKE_CURRENT_SOURCE_DIR}/${ch}.cpp)
   endif()
 endforeach()
-add_library(wb_figures OBJECT ${figure_src} figure.cpp)
-target_include_directories(wb_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GNUPLOT_IOSTREAM_INCLUDE})
-target_link_libraries(wb_figures PUBLIC wb_common Boost::iostreams Boost::filesystem
-                      PRIVATE wb_warnings)
+# The figure context (data files, gnuplot runs) on its own: ./workbook simulate draws with it too.
+add_library(wb_figure_context STATIC figure.cpp)
+target_include_directories(wb_figure_context PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GNUPLOT_IOSTREAM_INCLUDE})
+target_link_libraries(wb_figure_context PUBLIC Boost::iostreams Boost::filesystem PRIVATE wb_warnings)
+add_library(wb_figures OBJECT ${figure_src})
+target_link_libraries(wb_figures PUBLIC wb_common wb_figure_context PRIVATE wb_warnings)
 # data/ by its absolute path: __FILE__ is relative under ccache's base_dir, so it cannot say.
 target_compile_definitions(wb_figures PRIVATE WB_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 foreach(mode reference student)

@@ -28,10 +28,20 @@ class Context {
               const std::map<std::string, std::string>& vars = {}, int width = 900,
               int height = 650);
 
+  /// Renders plots/<script>.gp once to `count` PNG files OUT/<prefix>NNNN.png (NNNN = 0000,
+  /// 0001, ...): the script draws frame f of `frames` into sprintf('%s%04d.png', outprefix, f)
+  /// itself, in a loop. The vars as for render; `frames` and `outprefix` are defined too.
+  /// Throws when a frame is missing or empty.
+  void render_sequence(const std::string& prefix, const std::string& script, int count,
+                       std::map<std::string, std::string> vars, int width, int height);
+
   const std::string& build() const { return build_; }
 
  private:
   std::string out_dir_, script_dir_, build_;
+  std::string script_path(const std::string& script) const;
+  /// gnuplot's commands before a script: reset, datadir, build and the vars.
+  std::string preamble(const std::map<std::string, std::string>& vars) const;
 };
 
 using FigureFunction = void (*)(Context&);
