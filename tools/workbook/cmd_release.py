@@ -95,6 +95,7 @@ chapters/NN_name/   chapter text, contract header(s), your exercise files, exerc
 chapters/common/    given code: types, argument checks, errors
 tests/NN_name/      the tests of each chapter; tests/support/ holds their helpers
 plots/              figure programs and gnuplot scripts
+apps/simulate/      ./workbook simulate SCENE.json: your own scene (data/scenes/ has examples)
 ```""")
     return "\n\n".join(kept).rstrip() + "\n"
 
@@ -122,8 +123,9 @@ def write_handout(out, chosen):
               lambda rel: rel.parts[0] == "support" or rel.parts[0] in names)
     copy_tree(ROOT / "plots", out / "plots",
               lambda rel: not re.match(r"\d\d_", rel.parts[0]) or rel.parts[0][:2] in numbers)
-    if (ROOT / "data").is_dir():
-        copy_tree(ROOT / "data", out / "data")
+    for folder in ("data", "apps"):   # the meshes and scenes; ./workbook simulate's program
+        if (ROOT / folder).is_dir():
+            copy_tree(ROOT / folder, out / folder)
     # Not the grader: its modules, nor its package list (bubblewrap, for grade and test).
     copy_tree(ROOT / "tools", out / "tools",
               lambda rel: not (rel.parts[:2] == ("workbook", "grading")
