@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace wb::simulate {
@@ -87,9 +88,21 @@ std::string parameters(const SceneFile& scene) {
   return out.str();
 }
 
+// A run writes frames 0 ... F-1: the frames of an earlier, longer run in this folder go first.
+// (Only files named frame_NNNN.png / .obj: the folder may be one of the user's.)
+void remove_old_frames(const fs::path& out) {
+  const std::regex frame_file(R"(frame_\d{4}\.(png|obj))");
+  for (const char* folder : {"frames", "obj"}) {
+    if (!fs::is_directory(out / folder)) continue;
+    for (const auto& entry : fs::directory_iterator(out / folder))
+      if (std::regex_match(entry.path().filename().string(), frame_file)) fs::remove(entry.path());
+  }
+}
+
 }  // namespace
 
 void write_files(const std::string& out, const SceneFile& scene, const Run& run) {
+  remove_old_frames(out);
   fs::create_directories(fs::path(out) / "obj");
   std::ofstream csv = open(fs::path(out) / "energy.csv");
   csv << "t,T,V_springs,V_gravity,total\n";

@@ -78,3 +78,22 @@ set_tests_properties(workbook.sanitize PROPERTIES LABELS "sanitize" TIMEOUT 3000
 # The observations' predicates, the trusted verdict and the diagnosis, on made-up observations.
 add_test(NAME tools.diagnosis COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_diagnosis.py)
 set_tests_properties(tools.diagnosis PROPERTIES LABELS "tools" TIMEOUT 60)
+
+# ./workbook simulate: every example of data/scenes/ briefly, the scene files it must refuse
+# (tests/tools/scenes/), and --student on the skeleton (test_simulate.py).
+if(TARGET simulate_reference AND TARGET simulate_student)
+  set(simulate_test python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_simulate.py --build-dir ${CMAKE_BINARY_DIR}
+      --out ${CMAKE_BINARY_DIR}/simulate-tests)
+  file(GLOB scenes CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/scenes/*.json)
+  foreach(scene ${scenes})
+    get_filename_component(name ${scene} NAME_WE)
+    if(NOT name STREQUAL "scene")  # scene.schema.json is the format, not a scene
+      add_test(NAME simulate.example.${name} COMMAND ${simulate_test} example ${name})
+      list(APPEND simulate_tests simulate.example.${name})
+    endif()
+  endforeach()
+  add_test(NAME simulate.bad_scenes COMMAND ${simulate_test} bad)
+  add_test(NAME simulate.student_skeleton COMMAND ${simulate_test} student)
+  set_tests_properties(${simulate_tests} simulate.bad_scenes simulate.student_skeleton PROPERTIES
+                       LABELS "simulate" TIMEOUT 120)
+endif()
