@@ -55,6 +55,7 @@ class Recorder {
 };
 
 Run simulate(const SceneFile& scene, Progress& progress);
+/// Throws SceneError for the adaptive pairs, which no chapter has.
 Run simulate_textbook(const SceneFile& scene, Progress& progress);
 
 /// "build" says which kernels a program runs: "reference" or "student".

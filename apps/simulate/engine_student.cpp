@@ -6,9 +6,6 @@ namespace wb::simulate {
 const char* const kBuild = "student";
 
 Run simulate(const SceneFile& scene, Progress& progress) {
-  if (scene.adaptive())
-    throw SceneError("integrator", "the adaptive pairs (dopri54, rk87) are the fast engine's (sim/), not "
-                                   "a chapter's: run without --student, or choose rk4 with a small dt");
   return simulate_textbook(scene, progress);
 }
 

@@ -97,6 +97,10 @@ Run chapter_steps(const Scene& scene, const std::string& integrator, Recorder& r
 }  // namespace
 
 Run simulate_textbook(const SceneFile& file, Progress& progress) {
+  if (file.adaptive())
+    throw SceneError("integrator", "the adaptive pairs (dopri54, rk87) are the fast engine's (sim/), not "
+                                   "a chapter's: run the reference build without --student or --textbook, or "
+                                   "choose rk4 with a small dt");
   const Scene scene = file.scene();
   Recorder rec(file, progress);
   return file.integrator == "linearly_implicit" ? linearly_implicit(scene, rec, file.steps())

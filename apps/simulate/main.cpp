@@ -1,6 +1,8 @@
 // `./workbook simulate SCENE.json`'s program: simulate_reference (the fast engine) and
 // simulate_student (the student's chapters), the same file linked with another engine.
-//   simulate_BUILD SCENE.json --out DIR [--duration T]
+//   simulate_BUILD SCENE.json --out DIR [--duration T] [--textbook]
+// --textbook runs the build's chapters through their drivers (the student program always does):
+// in the reference program, the textbook path on the reference, to compare with the fast engine.
 // Exit status: 0 done; 2 a bad scene file or bad arguments (nothing written); 3 the simulation
 // diverged or failed (nothing written); 4 the output could not be written or drawn.
 #include "engine.h"
@@ -41,7 +43,7 @@ std::string advice(const SceneFile& scene, const wb::Diverged& e) {
 }
 
 int usage(const char* program) {
-  std::cerr << "usage: " << program << " SCENE.json --out DIR [--duration SECONDS]\n";
+  std::cerr << "usage: " << program << " SCENE.json --out DIR [--duration SECONDS] [--textbook]\n";
   return 2;
 }
 
@@ -50,10 +52,12 @@ int usage(const char* program) {
 int main(int argc, char** argv) {
   std::string scene_path, out;
   double duration = 0;
+  bool textbook = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--out" && i + 1 < argc) out = argv[++i];
     else if (arg == "--duration" && i + 1 < argc) duration = std::atof(argv[++i]);
+    else if (arg == "--textbook") textbook = true;
     else if (scene_path.empty() && arg[0] != '-') scene_path = arg;
     else return usage(argv[0]);
   }
@@ -69,7 +73,7 @@ int main(int argc, char** argv) {
   Run run;
   try {
     Progress progress("simulating " + scene.name, scene.adaptive() ? scene.frame_times().size() - 1 : scene.steps());
-    run = simulate(scene, progress);
+    run = textbook ? simulate_textbook(scene, progress) : simulate(scene, progress);
   } catch (const SceneError& e) {
     std::cerr << scene_path << ": " << e.what() << "\n";
     return 2;

@@ -1,6 +1,7 @@
 """Tests of `./workbook simulate` (run by ctest, label "simulate"):
   example NAME  data/scenes/NAME.json runs briefly (--duration) and writes every output, non-empty
-                (gnuplot-iostream exits 0 even without gnuplot, so the files are what is checked)
+                (gnuplot-iostream exits 0 even without gnuplot, so the files are what is checked);
+                the chapters' reference functions (--textbook) give the same energies and positions
   bad           every scene of tests/tools/scenes/ that must be refused is, with an error naming
                 its field and what was expected, and writes nothing; the diverging scene stops
                 with its step, the stable-dt bound and what to change
@@ -77,6 +78,31 @@ def example(args, name):
     if shutil.which("ffmpeg") and not nonempty(video):
         fail(f"{name}: ffmpeg is installed but {video.name} was not made", proc)
     print(f"ok: {name}: {frames} frames, {vertices} vertices; {proc.stdout.strip().splitlines()[0]}")
+    agree_with_textbook(args, name, scene, out, duration)
+
+
+def numbers(out):
+    """energy.csv's values and the last frame's positions, as one list of floats."""
+    rows = (out / "energy.csv").read_text().splitlines()[1:]
+    last = sorted((out / "obj").glob("frame_*.obj"))[-1]
+    return ([float(x) for row in rows for x in row.split(",")] +
+            [float(x) for line in last.read_text().splitlines() if line.startswith("v ") for x in line.split()[1:]])
+
+
+def agree_with_textbook(args, name, scene, fast_out, duration):
+    """The fast engine and the chapters' reference functions (--textbook) take the same steps:
+    the energies and the positions agree to the fast engine's CG tolerance (1e-8, relative)."""
+    out = Path(args.out) / "textbook" / name
+    shutil.rmtree(out, ignore_errors=True)
+    proc = simulate(args, scene, out, "--duration", str(duration), "--textbook")
+    if proc.returncode != 0:
+        fail(f"{name} --textbook did not run", proc)
+    fast, textbook = numbers(fast_out), numbers(out)
+    worst = max(abs(a - b) for a, b in zip(fast, textbook)) if len(fast) == len(textbook) else float("inf")
+    if not worst <= 1e-6:
+        fail(f"{name}: the fast engine and the textbook path differ by {worst:.3g} (energies, positions; "
+             f"tolerance 1e-6)")
+    print(f"ok: {name}: the fast engine and the textbook path agree to {worst:.2g}")
 
 
 def bad(args):

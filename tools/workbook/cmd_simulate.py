@@ -19,6 +19,9 @@ def register(sub):
                                                "or plots/out/student/simulate/NAME/ with --student)")
     p.add_argument("--student", action="store_true",
                    help="run your own chapters' code (the textbook path) instead of the fast engine")
+    p.add_argument("--textbook", action="store_true",
+                   help="run the chapters' functions through their drivers (the reference's; with "
+                        "--student, yours), not the fast engine: to compare the two")
     p.add_argument("--duration", type=float, default=None,
                    help="simulate this many seconds instead of the scene's duration (a short try)")
     p.add_argument("--build-dir", default=str(DEFAULT_BUILD))
@@ -126,6 +129,8 @@ def run(args):
     cmd = [str(simulate), str(scene_path), "--out", str(out)]
     if args.duration:
         cmd += ["--duration", repr(args.duration)]
+    if args.textbook:
+        cmd += ["--textbook"]
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)   # stderr: its progress and errors
     if proc.returncode != 0:
         raise WorkbookError(f"{args.scene} was not simulated (see above); nothing was written")
