@@ -6,7 +6,9 @@
 #include "wb/sim/adaptive.h"
 #include "wb/sim/simulator.h"
 
+#include <cmath>
 #include <map>
+#include <string>
 
 namespace wb::simulate {
 
@@ -34,14 +36,42 @@ sim::SceneDesc scene_desc(const SceneFile& file, sim::Integrator integrator) {
   return desc;
 }
 
+// The fast engine's LDL^T factors an indefinite M - dt^2 K (the exact Hessian of compressed
+// springs) without a word, and the steps then pump energy in without bound (a stiff cloth: from
+// 0 to 1e7 J in 4 s). The step's linearisation may gain a little on stiff springs even when the
+// system is positive definite (a rotating spring is stretched), so the alarm is a gain past the
+// start of more than 10 (1 + m |g| L), m the total mass, L the rest shape's diagonal: the energy
+// of lifting the whole mesh ten times its size.
+class EnergyGain : public Diverged {
+ public:
+  EnergyGain(long step, double E0, double E)
+      : Diverged("linearly-implicit Euler gained energy: the total rose from " + std::to_string(E0) + " J to " +
+                     std::to_string(E) + " J by step " + std::to_string(step) + ", far more than the linearised step gains while " +
+                     "M - dt^2 K is positive definite; with the exact spring Hessian, compressed springs make it " +
+                     "indefinite (this engine's LDL^T does not check)",
+                 step) {}
+};
+
+double energy_alarm(const sim::SceneDesc& scene) {
+  const double L = (scene.X.colwise().maxCoeff() - scene.X.colwise().minCoeff()).norm();
+  return 10 * (1 + scene.m.sum() * scene.g.norm() * L);
+}
+
 Run fixed_steps(const SceneFile& file, Recorder& rec) {
   sim::Simulator sim(scene_desc(file, fixed_step_integrator(file.integrator)));
-  rec.record(0, sim.q(), energies(sim.energy()));
+  const Energies E0 = energies(sim.energy());
+  const double alarm = sim::is_explicit(sim.scene().integrator) ? INFINITY : energy_alarm(sim.scene());
+  rec.record(0, sim.q(), E0);
   const long steps = file.steps();
   for (long n = 1; n <= steps; ++n) {
     sim.step();
-    if (rec.due(n)) rec.record(n, sim.q(), energies(sim.energy()));
-    else rec.tick(n);
+    if (!rec.due(n)) {
+      rec.tick(n);
+      continue;
+    }
+    const Energies E = energies(sim.energy());
+    if (E.total() > E0.total() + alarm) throw EnergyGain(n, E0.total(), E.total());
+    rec.record(n, sim.q(), E);
   }
   std::string method = sim::name(sim.scene().integrator);
   if (!sim::is_explicit(sim.scene().integrator)) method += ", " + sim.solver_description();

@@ -31,12 +31,13 @@ std::string advice(const SceneFile& scene, const wb::Diverged& e) {
   std::ostringstream out;
   out.precision(3);
   const bool exp = scene.integrator != "linearly_implicit" && scene.integrator != "backward_euler";
-  if (exp && std::isfinite(e.stable_dt_bound()))
+  if (exp && std::isfinite(e.stable_dt_bound()) && e.stable_dt_bound() > 0)
     out << "What to change: \"dt\" (now " << scene.dt << ") to at most " << 0.9 * e.stable_dt_bound()
         << ", or \"integrator\": \"linearly_implicit\", stable at every dt.";
   else if (exp)
     out << "What to change: " << scene.integrator << " gains energy at every dt on an undamped mass-spring "
-        << "system; choose \"symplectic_euler\" or \"rk4\" with a small enough dt, or \"linearly_implicit\".";
+        << "system (a bound of 0: no dt is stable); choose \"symplectic_euler\" or \"rk4\" with a small "
+        << "enough dt, or \"linearly_implicit\".";
   else
     out << "What to change: \"hessian\": \"projected\", or a smaller \"dt\" (now " << scene.dt << ").";
   return out.str();
