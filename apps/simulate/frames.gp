@@ -1,12 +1,12 @@
 # The frames of `./workbook simulate`: the springs (blue) and the pinned vertices (red) of every
 # frame, on the same axes (the whole run's box), in the style of plots/07_hanging_cloth.gp.
-# Variables: datadir, build, frames, outprefix, fps, name, method, parameters, xlo ... zhi.
+# Variables: datadir, build, frames, outprefix, fps, name, method, parameters, xlo ... zhi, tic.
 set view 66, 58, 1.2, 1.0
 set view equal xyz
 set xrange [xlo:xhi]; set yrange [ylo:yhi]; set zrange [zlo:zhi]
 set xyplane at zlo
 set xlabel "x"; set ylabel "y"; set zlabel "z" offset 1,0
-set xtics offset 0,-0.3
+set xtics tic offset 0,-0.3; set ytics tic; set ztics tic
 unset key
 do for [f = 0:frames - 1] {
   set output sprintf('%s%04d.png', outprefix, f)

@@ -71,6 +71,9 @@ std::map<std::string, std::string> ranges(const Run& run) {
   }
   const double pad = 0.05 * std::max((hi - lo).maxCoeff(), 1e-3);
   std::map<std::string, std::string> vars;
+  // one tic step for the three axes (view equal xyz): about 4 tics over the largest, 1, 2 or 5 x 10^k
+  const double raw = (hi - lo).maxCoeff() / 4 + pad, decade = std::pow(10, std::floor(std::log10(raw)));
+  vars["tic"] = num(raw / decade < 2 ? decade : raw / decade < 5 ? 2 * decade : 5 * decade);
   const char* axes[] = {"x", "y", "z"};
   for (int c = 0; c < 3; ++c) {
     vars[std::string(axes[c]) + "lo"] = num(lo[c] - pad);
