@@ -11,7 +11,7 @@ from .grading.grade import DEFAULT_TIMEOUT, tests_from_source
 # What the autograder needs of the instructor tree: the build, the reference, every graded
 # test (hidden ones too), the tools. Not: git, build folders, mutants, the grader's own tests,
 # the demo, the benchmarks, drawn figures.
-ZIP_SKIP_TOP = {".git", ".github", ".ci", "demo", "bench", "sim"}  # sim/: the benchmarks' simulator
+ZIP_SKIP_TOP = {".git", ".github", ".ci", "demo", "bench", "sim", "apps"}  # sim/: the benchmarks' simulator; apps/: simulate
 ZIP_SKIP = {"tests/mutants", "tests/tools", "tests/given", "tests/sim", "plots/out", "bench/out"}
 
 SETUP = """#!/usr/bin/env bash

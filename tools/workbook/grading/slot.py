@@ -33,8 +33,9 @@ from ..common import ROOT, WorkbookError, build_log, cache_values, without_progr
 from . import checks, sandbox
 
 # sim/ and tests/sim/ belong to the benchmarks: only bench/CMakeLists.txt adds them, and the
-# top-level CMakeLists.txt adds bench/ only if it exists, so the graded build never needs them.
-SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "__pycache__"}
+# top-level CMakeLists.txt adds bench/ (and apps/, ./workbook simulate) only if it exists, so
+# the graded build never needs them.
+SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "apps", "__pycache__"}
 SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "tests/sim", "plots/out",
               "bench/out"}
 OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests may read
