@@ -80,8 +80,6 @@ echo "   $((SECONDS - start)) s"
 echo "== fresh clone of ${commit:0:12} into $root/work/workbook"
 git clone -q --no-local "$here" "$root/work/workbook"
 git -C "$root/work/workbook" checkout -q "$commit"
-# CI has a copy of shared/ beside the clone; so does this chroot, when this checkout has one.
-[[ -d "$here/../shared" ]] && cp -r "$here/../shared" "$root/work/shared"
 
 status=0
 declare -A took result
