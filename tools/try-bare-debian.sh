@@ -12,6 +12,9 @@
 #   --keep      leave the chroot in place afterwards (to look at its build folders)
 # The mirror is the one this machine's apt uses. Prints a summary and exits non-zero when either
 # command failed; the full output is in DIR.log.
+# The whole script is one block, read before it runs: editing this file during a run (it takes
+# half an hour) cannot change what the run does.
+{
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -107,3 +110,4 @@ done
 echo "   the last lines of the run:"
 grep -E 'tests passed|tests failed|Total Test time|passed, .* failed' "$log" | tail -n 4 | sed 's/^/     /'
 exit $status
+}
