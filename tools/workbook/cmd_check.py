@@ -3,6 +3,7 @@ from pathlib import Path
 
 from . import diagnosis, runner
 from .common import DEFAULT_BUILD, WorkbookError, cmake_build, say, select_chapters, write_json
+from .points import ChapterPoints
 
 
 def register(sub):
@@ -20,7 +21,7 @@ def register(sub):
     p.set_defaults(func=run_status)
 
 
-class ChapterResult:
+class ChapterResult(ChapterPoints):
     def __init__(self, chapter, outcomes=None, compile_error=None):
         self.chapter = chapter
         self.outcomes = outcomes or []
@@ -30,20 +31,8 @@ class ChapterResult:
         return [o for o in self.outcomes if o.test.exercise == exercise]
 
     @property
-    def points(self):
-        return sum(o.test.points for o in self.outcomes if o.passed)
-
-    @property
-    def bonus_points(self):
-        """The points earned on optional exercises (extra credit, above max_points)."""
-        optional = {e.name for e in self.chapter.exercises if e.optional}
-        return sum(o.test.points for o in self.outcomes if o.passed and o.test.exercise in optional)
-
-    @property
-    def max_points(self):
-        """The required exercises' points: an optional exercise's are a bonus on top (as graded)."""
-        optional = {e.name for e in self.chapter.exercises if e.optional}
-        return sum(o.test.points for o in self.outcomes if o.test.exercise not in optional)
+    def tests(self):
+        return [o.test for o in self.outcomes]
 
     @property
     def passing(self):

@@ -57,17 +57,11 @@ class Handler(http.server.SimpleHTTPRequestHandler):
 
 
 def ensure_emscripten():
-    if shutil.which("emcc"):
-        return
-    try:
-        from .common import ensure_packages
-    except ImportError:  # pragma: no cover
-        ensure_packages = None
-    if ensure_packages is not None:
-        ensure_packages(["emscripten"])
+    """The Debian packages are the ./workbook bootstrap's to install (tools/packages/demo.txt,
+    for demo and test); here only a clear word when it could not."""
     if not shutil.which("emcc"):
-        raise WorkbookError("emcc not found: install Debian's emscripten "
-                            "(sudo apt-get install emscripten)")
+        raise WorkbookError("emcc not found: the demo needs Debian's emscripten. Run ./workbook demo "
+                            "as root to have it installed, or: sudo apt-get install emscripten")
 
 
 def build(student, build_dir):

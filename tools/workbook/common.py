@@ -81,46 +81,6 @@ def select_chapters(texts, root=ROOT):
     return [find_chapter(t, root) for t in texts] if texts else chapters(root)
 
 
-# ---------------------------------------------------------------- packages
-
-def package_list(*names):
-    """Debian packages named in tools/packages/NAME.txt (missing lists are empty)."""
-    out = []
-    for name in names:
-        path = ROOT / "tools" / "packages" / f"{name}.txt"
-        if path.is_file():
-            for line in path.read_text().splitlines():
-                line = line.split("#", 1)[0].strip()
-                if line:
-                    out.append(line)
-    return out
-
-
-def missing_packages(packages):
-    if not shutil.which("dpkg-query"):
-        return []
-    result = subprocess.run(["dpkg-query", "-W", "-f=${Package} ${db:Status-Status}\n", *packages],
-                            capture_output=True, text=True)
-    installed = {line.split()[0].split(":")[0] for line in result.stdout.splitlines()
-                 if line.endswith(" installed")}
-    return [p for p in packages if p not in installed]
-
-
-def ensure_packages(packages):
-    """Installs the missing Debian packages (as root), or says the exact command to run."""
-    missing = missing_packages(packages)
-    if not missing:
-        return
-    command = ["apt-get", "install", "-y", "--no-install-recommends", *missing]
-    if os.geteuid() != 0:
-        raise WorkbookError("missing Debian packages: " + " ".join(missing) +
-                            "\nInstall them with:\n  sudo apt-get update && sudo " + " ".join(command))
-    say("installing " + " ".join(missing) + " ...")
-    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-    subprocess.run(["apt-get", "update", "-qq"], check=True, env=env)
-    subprocess.run(command, check=True, env=env, stdout=subprocess.DEVNULL)
-
-
 # ---------------------------------------------------------------- build
 
 _configured = set()   # (build folder, options) this process has configured or found configured

@@ -2,12 +2,13 @@
 from GoogleTest's JSON report (never from what the program prints)."""
 import json
 import os
-import resource
 import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+
+from .limits import limits
 
 NOT_IMPLEMENTED = "is not implemented yet"
 PASSED_THEN_EXIT = "the test passed but the program then exited with"
@@ -62,16 +63,6 @@ def listed_tests(program, timeout=60):
         else:
             names.append(f"{suite}.{line.split('#')[0].strip()}")
     return names
-
-
-def _limits(memory_mb):
-    def apply():
-        if memory_mb:
-            limit = memory_mb * 1024 * 1024
-            resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-        os.setsid()
-    return apply
 
 
 def read_report(path):
@@ -134,7 +125,7 @@ def run_one(program, test, timeout=120, memory_mb=2048, cwd=None, env=None, obse
         start = time.monotonic()
         try:
             proc = subprocess.run(args, capture_output=True, text=True, timeout=timeout,
-                                  cwd=cwd or tmp, env=env, preexec_fn=_limits(memory_mb),
+                                  cwd=cwd or tmp, env=env, preexec_fn=limits(memory_mb),
                                   errors="replace")
             timed_out, code, output = False, proc.returncode, proc.stdout + proc.stderr
         except subprocess.TimeoutExpired as e:
@@ -169,7 +160,7 @@ def run_together(program, timeout=600, memory_mb=4096, observe=False):
             args.append(f"--wb-observations={stream}")
         try:
             proc = subprocess.run(args, capture_output=True, text=True, timeout=timeout, cwd=tmp,
-                                  preexec_fn=_limits(memory_mb), errors="replace")
+                                  preexec_fn=limits(memory_mb), errors="replace")
         except subprocess.TimeoutExpired:
             return False, {}, f"timed out after {timeout} s", {}
         data = read_report(report)

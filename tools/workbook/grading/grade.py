@@ -11,6 +11,7 @@ from pathlib import Path
 
 from .. import diagnosis, observations, runner
 from ..common import ROOT
+from ..points import ChapterPoints
 from . import checks, sandbox, submission
 
 DEFAULT_TIMEOUT = 30      # seconds per test; the tests are written to take a few in Release
@@ -28,35 +29,13 @@ class Options:
 
 
 @dataclass
-class ChapterGrade:
+class ChapterGrade(ChapterPoints):
     chapter: object
     status: str                 # graded | compile_error | rejected | not_attempted | no_tests
     tests: list = field(default_factory=list)       # runner.TestCase (from the reference)
     outcomes: list = field(default_factory=list)    # runner.Outcome
     log: str = ""
     submitted: list = field(default_factory=list)   # exercise files taken
-
-    def is_bonus(self, test):
-        """A test of an optional exercise: its points are extra credit, above the maximum."""
-        return any(e.optional and e.name == test.exercise for e in self.chapter.exercises)
-
-    @property
-    def max_points(self):
-        """The chapter's maximum: the points of its required exercises."""
-        return sum(t.points for t in self.tests if not self.is_bonus(t))
-
-    @property
-    def bonus_max_points(self):
-        return sum(t.points for t in self.tests if self.is_bonus(t))
-
-    @property
-    def points(self):
-        """Every passed test's points, bonus included (so at most max + bonus_max)."""
-        return sum(o.test.points for o in self.outcomes if o.passed)
-
-    @property
-    def bonus_points(self):
-        return sum(o.test.points for o in self.outcomes if o.passed and self.is_bonus(o.test))
 
 
 @dataclass

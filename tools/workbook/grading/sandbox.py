@@ -26,7 +26,6 @@ import fcntl
 import json
 import os
 import pwd
-import resource
 import secrets
 import select
 import shutil
@@ -39,7 +38,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-ISOLATED = os.geteuid() == 0
+try:
+    from ..limits import ISOLATED, drop as _drop, limits
+except ImportError:   # the grading build's compiler launcher: a copy run as a script, limits.py beside it
+    from limits import ISOLATED, drop as _drop, limits
 UID_RANGE = range(52000, 60000)   # Debian's normal-user range, high end; checked unused
 UID_LOCKS = Path("/run/wb-grader-uids") if Path("/run").is_dir() else Path("/tmp/wb-grader-uids")
 OUTPUT_LIMIT = 64 * 1024          # what we keep of a test's stdout+stderr
@@ -174,45 +176,6 @@ def _kill_as(uid):
     os.waitpid(pid, 0)
 
 
-def _drop(uid):
-    os.setgroups([])
-    os.setresgid(uid, uid, uid)
-    os.setresuid(uid, uid, uid)
-
-
-def _own_processes():
-    uid = os.getuid()
-    count = 0
-    for entry in os.scandir("/proc"):
-        try:
-            count += entry.name.isdigit() and entry.stat().st_uid == uid
-        except OSError:
-            pass
-    return count
-
-
-def _limits(uid, seconds, memory_mb, file_bytes, processes):
-    # RLIMIT_NPROC counts every process of the real uid: a throw-away uid has none but the
-    # test's; without root it is our own uid, so the limit is on top of what we already run.
-    if uid is None and not ISOLATED:
-        processes += _own_processes()
-
-    def apply():
-        os.setsid()
-        if uid is not None:
-            _drop(uid)
-        if uid is not None or not ISOLATED:
-            resource.setrlimit(resource.RLIMIT_NPROC, (processes, processes))
-        if memory_mb:
-            resource.setrlimit(resource.RLIMIT_AS, (memory_mb << 20, memory_mb << 20))
-        cpu = int(seconds) + 2
-        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 3))
-        resource.setrlimit(resource.RLIMIT_FSIZE, (file_bytes, file_bytes))
-        resource.setrlimit(resource.RLIMIT_NOFILE, (256, 256))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-    return apply
-
-
 # ---------------------------------------------------------------- bubblewrap
 
 @dataclass
@@ -287,8 +250,7 @@ def _probe_bwrap():
     try:
         proc = subprocess.run(bwrap_argv(["/bin/true"]), stdin=subprocess.DEVNULL,
                               capture_output=True, text=True, errors="replace", timeout=60,
-                              preexec_fn=_limits(user.uid if user else None, 30, 0,
-                                                 FILE_LIMIT, 64))
+                              preexec_fn=limits(0, 30, FILE_LIMIT, 64, user.uid if user else None, 256))
     except (OSError, subprocess.TimeoutExpired) as e:
         return f"bwrap did not run ({e})"
     finally:
@@ -468,8 +430,8 @@ class TestBox:
                 proc = subprocess.Popen(
                     argv, cwd=work, env=env, stdin=subprocess.DEVNULL, stdout=out_fd,
                     stderr=out_fd, close_fds=True, pass_fds=tuple(pass_fds),
-                    preexec_fn=_limits(user.uid if user else None, timeout, memory_mb,
-                                       FILE_LIMIT, 64))
+                    preexec_fn=limits(memory_mb, timeout, FILE_LIMIT, 64,
+                                      user.uid if user else None, 256))
             finally:
                 os.close(out_fd)
             timed_out = not _wait_for(proc, timeout)
@@ -546,7 +508,7 @@ def compile_main(argv):
             args = bwrap_argv(args, ro=config["sources"], rw=[tmp], chdir=tmp)
         try:
             code = subprocess.run(args, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
-                                  preexec_fn=_limits(uid, 300, 4096, 256 << 20, 64),
+                                  preexec_fn=limits(4096, 300, 256 << 20, 64, uid, 256),
                                   timeout=300).returncode
         except subprocess.TimeoutExpired:
             print(f"error: compiling {source} took more than 300 s", file=sys.stderr)

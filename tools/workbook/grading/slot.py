@@ -30,6 +30,7 @@ import tempfile
 from pathlib import Path
 
 from ..common import ROOT, WorkbookError, build_log, cache_values, without_progress
+from .. import limits
 from . import checks, sandbox
 
 # sim/ and tests/sim/ belong to the benchmarks: only bench/CMakeLists.txt adds them, and the
@@ -211,6 +212,7 @@ class Slot:
         python = "/usr/bin/python3" if Path("/usr/bin/python3").exists() else \
             (shutil.which("python3") or sys.executable)
         write_if_changed(launcher, f"#!{python}\n".encode() + Path(sandbox.__file__).read_bytes())
+        write_if_changed(launcher.with_name("limits.py"), Path(limits.__file__).read_bytes())
         os.chmod(launcher, 0o755)
         args = ["cmake", "-S", str(self.src), "-B", str(self.build), "-G", "Ninja",
                 f"-DWB_CHAPTER_FILTER={chapter_filter(configured_chapters)}",
