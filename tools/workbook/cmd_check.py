@@ -1,7 +1,7 @@
 """`check` and `status`: the student's own code, exercise by exercise."""
 from pathlib import Path
 
-from . import diagnosis, runner
+from . import diagnosis, runner, skeleton
 from .common import DEFAULT_BUILD, WorkbookError, cmake_build, say, select_chapters, write_json
 from .points import ChapterPoints
 
@@ -159,10 +159,21 @@ def bar(fraction, width=20):
     return "#" * filled + "." * (width - filled)
 
 
+def not_started(chapter):
+    """The row of an untouched chapter, without a build: each public test fails with "not
+    implemented", as verify proves it does on the skeleton."""
+    return ChapterResult(chapter, [
+        runner.Outcome(t, "not_implemented", f"{t.exercise} {runner.NOT_IMPLEMENTED}")
+        for t in runner.tests_from_source(chapter) if not t.hidden])
+
+
 def run_status(args):
     chosen = select_chapters([])
-    errors = build_chapters(chosen, args.build_dir)
-    results = [evaluate(ch, args.build_dir, args.jobs, errors) for ch in chosen]
+    known = skeleton.recorded()
+    started = [ch for ch in chosen if not skeleton.untouched(ch, known)]
+    errors = build_chapters(started, args.build_dir) if started else {}
+    results = [evaluate(ch, args.build_dir, args.jobs, errors) if ch in started else not_started(ch)
+               for ch in chosen]
     say(f"\n{'chapter':<22} {'progress':<22} {'tests':>7} {'points':>8}  next exercise")
     for r in results:
         n = len(r.outcomes)
@@ -180,6 +191,9 @@ def run_status(args):
     bonus = sum(r.bonus_points for r in results)
     say(f"{'total':<22} [{bar(total / max_total if max_total else 0.0)}] {'':>7} "
         f"{total:>3}/{max_total:<4}" + (f"  +{bonus} bonus" if bonus else ""))
+    if len(started) < len(chosen):
+        say(f"(chapters whose files are the untouched skeleton are counted without a build: "
+            f"{', '.join(ch.number for ch in chosen if ch not in started)})")
     pending = [(r, r.next_exercise()) for r in results if r.next_exercise()]
     if pending:
         r, e = pending[0]

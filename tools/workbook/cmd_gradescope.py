@@ -6,7 +6,8 @@ import zipfile
 from pathlib import Path
 
 from .common import ROOT, WorkbookError, chapters, say, select_chapters
-from .grading.grade import DEFAULT_TIMEOUT, tests_from_source
+from .grading.grade import DEFAULT_TIMEOUT
+from .runner import tests_from_source
 
 # What the autograder needs of the instructor tree: the build, the reference, every graded
 # test (hidden ones too), the tools. Not: git, build folders, mutants, the grader's own tests,

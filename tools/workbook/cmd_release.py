@@ -117,8 +117,8 @@ def write_handout(out, chosen):
         if (ROOT / name).exists():
             shutil.copy2(ROOT / name, out / name)
     (out / "README.md").write_text(student_readme((ROOT / "README.md").read_text()))
-    copy_tree(ROOT / "chapters", out / "chapters",
-              lambda rel: rel.parts[0] == "common" or rel.parts[0] in names)
+    copy_tree(ROOT / "chapters", out / "chapters",   # skeleton.sha256: status's not-started rows
+              lambda rel: rel.parts[0] in ("common", "skeleton.sha256") or rel.parts[0] in names)
     copy_tree(ROOT / "tests", out / "tests",
               lambda rel: rel.parts[0] == "support" or rel.parts[0] in names)
     copy_tree(ROOT / "plots", out / "plots",

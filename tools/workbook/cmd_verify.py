@@ -11,8 +11,9 @@ against the committed file, rewritten with --write-signatures) and diagnoses eac
 them: each must be named as itself, and as no other."""
 import subprocess
 
-from . import diagnosis, observations, runner
-from .common import DEFAULT_BUILD, ROOT, WorkbookError, cmake_build, exe, say, select_chapters, write_json
+from . import diagnosis, observations, runner, skeleton
+from .common import (DEFAULT_BUILD, ROOT, WorkbookError, chapters, cmake_build, exe, say,
+                     select_chapters, write_json)
 
 
 def register(sub):
@@ -25,7 +26,7 @@ def register(sub):
     p.add_argument("-j", "--jobs", type=int, default=None)
     p.add_argument("--write-signatures", action="store_true",
                    help="rewrite chapters/NN/mistakes.json from this run (after changing tests "
-                   "or mutants)")
+                   "or mutants) and chapters/skeleton.sha256 (after changing a skeleton)")
     p.set_defaults(func=run)
 
 
@@ -61,6 +62,11 @@ def verify_chapter(chapter, build_dir, jobs):
     for name in runner.listed_tests(reference):
         if name not in graded:
             problems.append(f"{name} is not a graded test (use WB_TEST with points and exercise)")
+    from_source = sorted((t.name, t.points, t.exercise, t.hidden) for t in runner.tests_from_source(chapter))
+    if from_source != sorted((t.name, t.points, t.exercise, t.hidden) for t in tests):
+        problems.append("the tests read from the sources (WB_TEST lines: what status and grade "
+                        "count for a chapter they do not build) are not the ones the program lists: "
+                        "keep every graded test a literal WB_TEST(Suite, Name, points, \"exercise\")")
     known = {e.name for e in chapter.exercises}
     for t in tests:
         if t.exercise not in known:
@@ -195,6 +201,18 @@ def check_signatures(chapter, mistakes, write):
                             "and commit it"]
 
 
+def check_fingerprints(write):
+    """Compares (or, with write, replaces) chapters/skeleton.sha256 with the exercise files."""
+    fresh = skeleton.fingerprints(chapters())
+    if write:
+        skeleton.FILE.write_text(fresh)
+        return []
+    if skeleton.FILE.is_file() and skeleton.FILE.read_text() == fresh:
+        return []
+    return ["chapters/skeleton.sha256 does not match the exercise files (status then builds "
+            "chapters nobody started): run ./workbook verify --write-signatures and commit it"]
+
+
 def skeleton_is_untouched():
     result = subprocess.run(["git", "-C", str(ROOT), "diff", "--quiet", "HEAD", "--", "chapters"],
                             capture_output=True)
@@ -229,6 +247,9 @@ def run(args):
         for p in r["problems"]:
             say(f"    PROBLEM: {p}")
         ok = ok and not r["problems"] and n > 0
+    for p in check_fingerprints(args.write_signatures):
+        say(f"PROBLEM: {p}")
+        ok = False
     if args.json:
         write_json(args.json, {"ok": ok, "chapters": report})
         say(f"wrote {args.json}")

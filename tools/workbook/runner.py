@@ -2,12 +2,14 @@
 from GoogleTest's JSON report (never from what the program prints)."""
 import json
 import os
+import re
 import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
+from .common import ROOT
 from .limits import limits
 
 NOT_IMPLEMENTED = "is not implemented yet"
@@ -33,6 +35,23 @@ class Outcome:
     @property
     def passed(self):
         return self.status == "passed"
+
+
+WB_TEST = re.compile(r'\bWB_TEST\s*\(\s*(\w+)\s*,\s*(\w+)\s*,\s*(\d+)\s*,\s*"([^"]*)"\s*\)')
+
+
+def tests_from_source(chapter):
+    """The graded tests of a chapter read from its test sources, for a chapter that is not built:
+    nothing of it was submitted (grade), or it is the untouched skeleton (status). `verify`
+    checks that they are the tests the built program lists."""
+    found = []
+    for folder, hidden in ((ROOT / "tests" / chapter.name, False),
+                           (ROOT / "tests" / "hidden" / chapter.name, True)):
+        for path in sorted(folder.glob("*.cpp")):
+            text = re.sub(r"//[^\n]*|/\*.*?\*/", "", path.read_text(), flags=re.S)
+            for m in WB_TEST.finditer(text):
+                found.append(TestCase(f"{m[1]}.{m[2]}", int(m[3]), m[4], hidden))
+    return found
 
 
 def manifest(program, timeout=60):

@@ -2,7 +2,6 @@
 test in its own sandboxed process, and turn the outcomes into Gradescope's results.json."""
 import json
 import os
-import re
 import time
 import traceback
 from concurrent.futures import ThreadPoolExecutor
@@ -57,22 +56,6 @@ class Grade:
 
 
 # ---------------------------------------------------------------- points without a build
-
-WB_TEST = re.compile(r'\bWB_TEST\s*\(\s*(\w+)\s*,\s*(\w+)\s*,\s*(\d+)\s*,\s*"([^"]*)"\s*\)')
-
-
-def tests_from_source(chapter):
-    """The graded tests of a chapter read from its test sources (used only for the points of a
-    chapter that was not built: nothing of it was submitted)."""
-    found = []
-    for folder, hidden in ((ROOT / "tests" / chapter.name, False),
-                           (ROOT / "tests" / "hidden" / chapter.name, True)):
-        for path in sorted(folder.glob("*.cpp")):
-            text = re.sub(r"//[^\n]*|/\*.*?\*/", "", path.read_text(), flags=re.S)
-            for m in WB_TEST.finditer(text):
-                found.append(runner.TestCase(f"{m[1]}.{m[2]}", int(m[3]), m[4], hidden))
-    return found
-
 
 # ---------------------------------------------------------------- building
 
@@ -132,7 +115,7 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
             taken = [e.file for e in ch.exercises if (ch.name, e.file) in sub_files]
             tests = manifests.get(ch.name)
             if tests is None:
-                tests = tests_from_source(ch)
+                tests = runner.tests_from_source(ch)
             g = ChapterGrade(ch, "graded", tests=tests, submitted=taken)
             grades[ch.name] = g
             if not tests:
