@@ -7,8 +7,10 @@ under /tmp. Each step is a real `./workbook` command run in the clone; its wall 
 machine is shared, so the CPU time is the steadier number and the load average says how far the
 wall time can be trusted.
 
-    first status        ./workbook status in the fresh clone (configures, builds 7 programs)
-    check after edit    one exercise of chapter 1 written (the reference copied in), check 01
+    first status        ./workbook status in the fresh clone (untouched chapters: no build)
+    first check         one exercise of chapter 1 written (the reference copied in), check 01:
+                        configures and builds chapter 1's tests
+    check after edit    check 01 again after a second edit (the incremental build)
     student figure      ./workbook figures --student --only spring_motion, first and after an edit
     grade cold          one whole-workbook submission (the reference), a fresh grading build
     grade cached        the same with --cache (prepared once before)
@@ -26,7 +28,7 @@ from pathlib import Path
 
 from .common import ROOT, WorkbookError, chapters, say
 
-GOALS = {"first status": 90, "check after edit": 5, "student figure (after an edit)": 10,
+GOALS = {"first status": 90, "check after a second edit": 5, "student figure (after an edit)": 10,
          "grade cached": 60, "grade-all per submission": 60}
 FIGURE = "spring_motion"          # chapter 1's figure: drawn from the student's exact_solution
 README_START = "<!-- first-hour table (./workbook bench --first-hour) -->"
@@ -132,7 +134,7 @@ def run(args):
         if first.exercise("exact_solution") else first.exercises[0]
     shutil.copyfile(clone / "solutions" / first.name / exercise.file,
                     clone / "chapters" / first.name / exercise.file)
-    timed("check after edit", wb + ["check", first.number], clone, steps, env,
+    timed("first check (builds chapter 1)", wb + ["check", first.number], clone, steps, env,
           note=f"{exercise.file} written")
     timed("student figure (first)", wb + ["figures", "--student", "--only", FIGURE], clone,
           steps, env, note="builds figures_student")
