@@ -46,7 +46,9 @@ files, or redefines functions the tests use.
   there), open files and processes (64 for the uid: a fork bomb stops there; without root, 64
   more than we already run). Afterwards the process group, the PID namespace (bubblewrap) and
   every process of that uid (as root) are killed, so nothing it forked survives into the next
-  test. The slot (solutions, hidden tests, the reference build) and the other chapters'
+  test (under bubblewrap the kernel has killed the namespace with its init, so a uid with no
+  live process left is released without a signal; without it the uid-wide kill always runs,
+  since a process that keeps forking can slip past a scan of /proc). The slot (solutions, hidden tests, the reference build) and the other chapters'
   programs are not readable by it.
 * A test passes only if two independent things say so. (1) GoogleTest's JSON report, written to
   a random file name the grader chose (what the program prints is only shown, never parsed; no
