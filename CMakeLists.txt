@@ -71,12 +71,18 @@ target_compile_options(wb_student_warnings INTERFACE -Wall -Wno-unused-parameter
 
 # Given code: types, checks, drivers, builders (students get it whole).
 file(GLOB WB_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/common/*.cpp)
-add_library(wb_common STATIC ${WB_COMMON_SOURCES})
-target_include_directories(wb_common PUBLIC ${CMAKE_SOURCE_DIR}/chapters/common)
-target_link_libraries(wb_common PUBLIC Eigen3::Eigen PRIVATE wb_warnings
+add_library(wb_core STATIC ${WB_COMMON_SOURCES})
+target_include_directories(wb_core PUBLIC ${CMAKE_SOURCE_DIR}/chapters/common)
+target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE wb_warnings
                       tinyobjloader::tinyobjloader_double)
+# wb_common: the given code with every chapter's headers, for the programs that use them all
+# (figures, benchmarks, the simulator, the demo, simulate, the given code's tests). A chapter's
+# own code and tests get wb_NN_headers instead (below): chapters <= NN and common only, so a
+# chapter that includes a later one fails to compile instead of holding by habit.
+add_library(wb_common INTERFACE)
+target_link_libraries(wb_common INTERFACE wb_core)
 # The precompiled Eigen headers live in targets of their own, one per set of flags (GCC ignores
-# a precompiled header made with other macros: wb_common has tinyobjloader's, and -Wpedantic
+# a precompiled header made with other macros: wb_core has tinyobjloader's, and -Wpedantic
 # changes one): wb_pch_eigen for the reference, wb_pch_eigen_lenient for the mutants.
 if(WB_PCH)
   set(pch_source ${CMAKE_BINARY_DIR}/wb_pch_eigen.cpp)
@@ -101,16 +107,22 @@ function(wb_reuse_pch target from)
   endif()
 endfunction()
 
-# The chapters, in order. Every chapter's header directory is visible to every target.
+# The chapters, in order. Chapter NN's code and tests see the headers of chapters <= NN
+# (wb_NN_headers); wb_common sees them all.
 file(GLOB WB_CHAPTER_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/chapters/[0-9][0-9]_*)
 list(SORT WB_CHAPTER_DIRS)
 set(WB_CHAPTERS "")
+set(visible "")
 foreach(dir ${WB_CHAPTER_DIRS})
   get_filename_component(ch ${dir} NAME)
   if(IS_DIRECTORY ${dir} AND (WB_CHAPTER_FILTER STREQUAL "" OR ch MATCHES "${WB_CHAPTER_FILTER}"))
     list(APPEND WB_CHAPTERS ${ch})
-    target_include_directories(wb_common PUBLIC ${dir})
+    list(APPEND visible ${dir})
+    add_library(wb_${ch}_headers INTERFACE)
+    target_include_directories(wb_${ch}_headers INTERFACE ${visible})
+    target_link_libraries(wb_${ch}_headers INTERFACE wb_core)
+    target_include_directories(wb_common INTERFACE ${dir})
   endif()
 endforeach()
 
@@ -126,7 +138,7 @@ function(wb_chapter_libraries chapter mode out)
       list(PREPEND earlier "wb_${ch}_reference")
     endif()
   endforeach()
-  set(${out} ${libs} ${earlier} wb_common PARENT_SCOPE)
+  set(${out} ${libs} ${earlier} wb_core PARENT_SCOPE)
 endfunction()
 
 # wb_all_libraries(<mode> <out-var>): every chapter in <mode>, newest first.
@@ -146,10 +158,10 @@ foreach(ch ${WB_CHAPTERS})
        ${CMAKE_SOURCE_DIR}/chapters/${ch}/given_*.cpp)
   file(GLOB stu_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/${ch}/*.cpp)
   add_library(wb_${ch}_student STATIC ${stu_src})
-  target_link_libraries(wb_${ch}_student PUBLIC wb_common PRIVATE wb_student_warnings)
+  target_link_libraries(wb_${ch}_student PUBLIC wb_${ch}_headers PRIVATE wb_student_warnings)
   if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions/${ch})
     add_library(wb_${ch}_reference STATIC ${ref_src})
-    target_link_libraries(wb_${ch}_reference PUBLIC wb_common PRIVATE wb_warnings)
+    target_link_libraries(wb_${ch}_reference PUBLIC wb_${ch}_headers PRIVATE wb_warnings)
     wb_reuse_pch(wb_${ch}_reference wb_pch_eigen)
     set(modes reference student)
   else()
@@ -165,7 +177,7 @@ foreach(ch ${WB_CHAPTERS})
     continue()
   endif()
   add_library(wb_${ch}_tests OBJECT ${test_src})
-  target_link_libraries(wb_${ch}_tests PUBLIC wb_test_support PRIVATE wb_warnings)
+  target_link_libraries(wb_${ch}_tests PUBLIC wb_${ch}_headers wb_test_support PRIVATE wb_warnings)
   wb_reuse_pch(wb_${ch}_tests wb_test_support)
 
   foreach(mode ${modes})
