@@ -22,7 +22,8 @@ void Simulator::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen:
   } else {
     add_spring_forces(scene_.springs, q.data(), a.data());
   }
-  a = a.cwiseProduct(w3_);
+  add_anchor_forces(q, a);
+  a = a.cwiseProduct(w3_);  // 0 at the pinned coordinates (anchored or not)
   if (damping_term_) a -= scene_.damping * v;
 }
 
@@ -76,8 +77,9 @@ double Simulator::explicit_step() {
       } else {
         // Runge-Kutta-Nystrom form: with a force independent of v, the stage velocities are
         // v + c h a_i, so the stage positions follow from q, v and the a_i directly. Without
-        // the stiffness (Skips::stiffness on) this is rk4_nystrom_step, fused into 4 passes.
-        if (!imp_) return rk4_nystrom_step();
+        // the stiffness (Skips::stiffness on) and anchors this is rk4_nystrom_step, fused into
+        // 4 passes.
+        if (!imp_ && anchors_.empty()) return rk4_nystrom_step();
         accel(q, v, a1_);
         qt_ = q + (h / 2) * v;
         accel(qt_, v, a2_);

@@ -5,6 +5,8 @@
 #include "implicit_systems.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,6 +45,19 @@ void Simulator::implicit_step() {
     }
   }
   solver_ = solver;
+  // A linear scene's A, factorised once, holds while no anchor changes it: an anchored step,
+  // and the first step after the last one, assemble and factorise A as any scene does.
+  const bool constant = s.constant && anchors_.empty() && !s.constant_stale;
+  s.constant_stale = s.constant && !anchors_.empty();
+  // The anchors: their forces into f_, and their dt^2 k I into the diagonal block of each free
+  // anchored vertex (its slot p in the unknowns u), written by add(p, dt^2 k).
+  const auto add_anchors = [&](const Unknowns& u, auto&& add) {
+    add_anchor_forces(q_, f_);
+    for (const Anchor& a : anchors_) {
+      const int p = u.slot_of_vertex[static_cast<std::size_t>(a.vertex)];
+      if (p >= 0) add(p, dt2 * a.k);
+    }
+  };
 
   f_.setZero();
   if (s.generic) {
@@ -69,11 +84,15 @@ void Simulator::implicit_step() {
               for (int c = 0; c < 3; ++c) T.emplace_back(3 * ps[x] + r, 3 * ps[y] + c, scale * H[sym6(r, c)]);
           }
       }
+      add_anchors(s.natural.u, [&](int p, double c) {
+        for (int i = 0; i < 3; ++i) T.emplace_back(3 * p + i, 3 * p + i, c);
+      });
       s.generic_A.resize(s.natural.u.size(), s.natural.u.size());
       s.generic_A.setFromTriplets(T.begin(), T.end());
     } else {
       s.cgs.B = BlockCsr(scene_.springs, s.cgs.u);
       s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+      add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
     }
     if (gravity_term_)
       f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
@@ -105,12 +124,14 @@ void Simulator::implicit_step() {
 
   // 1. assembly: f and the values of A through the indices found once (or, for a linear
   //    scene, f only: A was factorised at construction).
-  if (s.constant) {
+  if (constant) {
     add_linear_spring_forces(scene_.springs, q_.data(), f_.data());
   } else if (solver == Solver::ldlt) {
     s.ldl.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    add_anchors(s.ldl.u, [&](int p, double c) { s.ldl.add_diagonal(p, c); });
   } else {
     s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
   }
   if (gravity_term_)
     f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
@@ -118,7 +139,7 @@ void Simulator::implicit_step() {
 
   if (solver == Solver::ldlt) {
     // 2. numeric factorisation only (the ordering and analysis were done once)
-    if (!s.constant) {
+    if (!constant) {
       s.ldlt.refactorise(s.ldl.B.A);
       if (s.ldlt.info() != Eigen::Success)
         throw std::runtime_error("linearly-implicit step: M - dt^2 K could not be factorised "
@@ -134,7 +155,7 @@ void Simulator::implicit_step() {
   } else {
     PreconditionedCG& cg = s.active_cg();
     bool preconditioned = true;
-    if (!s.constant) {
+    if (!constant) {
       try {
         cg.set_preconditioner(s.cgs.B);
       } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite:
@@ -158,6 +179,8 @@ void Simulator::implicit_step() {
     }
     s.residual = cg.relative_residual();
     phase(times_.solve);
+    if (it < 0 && !std::isfinite(s.residual))  // f or v no longer finite: the state diverged
+      throw Diverged(name(scene_.integrator), steps_ + 1, dt, std::numeric_limits<double>::infinity());
     if (it < 0) {
       // M - dt^2 K is not positive definite (with the exact Hessian, a compressed spring makes
       // it so) or CG did not converge: the automatic choice falls back to LDL^T for good.

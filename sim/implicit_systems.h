@@ -123,6 +123,11 @@ struct LdlSystem : Slots {
           for (int i = 0; i < 6; ++i) val[B.diag[static_cast<std::size_t>(6 * p + i)]] = D[6 * p + i];
         });
   }
+  // A(p, p) += c I (after assemble): an anchor's dt^2 k I
+  void add_diagonal(int p, double c) {
+    double* val = B.A.valuePtr();
+    for (int i : {0, 3, 5}) val[B.diag[static_cast<std::size_t>(6 * p + i)]] += c;
+  }
 };
 
 // CG's system: natural slots, 3x3 blocks.
@@ -156,6 +161,11 @@ struct CgSystem : Slots {
         },
         [](int) {});
   }
+  // A(p, p) += c I (after assemble): an anchor's dt^2 k I
+  void add_diagonal(int p, double c) {
+    double* d = B.val.data() + 9 * B.row_start[static_cast<std::size_t>(p)];
+    d[0] += c, d[4] += c, d[8] += c;
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -184,6 +194,7 @@ struct Simulator::Implicit {
   detail::OrderedLDLT ldlt;
   PreconditionedCG cg;
   bool constant = false;  // linear scene: A assembled and factorised once
+  bool constant_stale = false;  // anchored steps changed A: assemble and factorise it again
   double residual = 0;    // CG's relative residual; -1: LDL^T's, computed on demand
   // The generic path (Skips::pattern off): LDL^T from triplets, setFromTriplets and a full
   // SimplicialLDLT::compute (ordering, analysis, factorisation) every step; CG with its block

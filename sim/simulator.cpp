@@ -126,6 +126,24 @@ void Simulator::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
 Energy Simulator::energy() const { return sim::energy(scene_, q_, v_); }
 
 // ---------------------------------------------------------------------------------------------
+// Anchors: outside springs to points in space
+// ---------------------------------------------------------------------------------------------
+
+void Simulator::set_anchors(const std::vector<Anchor>& anchors) {
+  validate_anchors(vertices(), anchors);
+  if (!anchors.empty() && scene_.max_newton_iterations > 1)
+    throw std::invalid_argument("anchors cannot be combined with the energy safeguard "
+                                "(max_newton_iterations > 1): its line search knows only the "
+                                "scene's energy");
+  anchors_.assign(anchors.begin(), anchors.end());  // no allocation once the capacity is there
+}
+
+void Simulator::add_anchor_forces(const Eigen::VectorXd& q, Eigen::VectorXd& f) const {
+  for (const Anchor& a : anchors_)
+    f.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
+}
+
+// ---------------------------------------------------------------------------------------------
 // The step driver
 // ---------------------------------------------------------------------------------------------
 

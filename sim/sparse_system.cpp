@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -224,6 +225,10 @@ int PreconditionedCG::solve(const BlockCsr& A, const Eigen::VectorXd& b, Eigen::
                          double tol, int max_iterations) {
   const int slots = A.slots();
   const double b2 = b.squaredNorm();
+  if (!std::isfinite(b2)) {  // a right-hand side that is not finite has no solution to seek
+    relative_residual_ = std::numeric_limits<double>::quiet_NaN();
+    return -1;
+  }
   if (b2 == 0) {
     x.setZero();
     relative_residual_ = 0;

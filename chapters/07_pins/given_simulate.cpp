@@ -128,6 +128,20 @@ void Simulation::check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<
     throw IndefiniteStep(step, dt, pivots, pinned ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
 }
 
+void Simulation::set_anchors(const std::vector<Anchor>& anchors) {
+  validate_anchors(scene_.mesh.vertices(), anchors);
+  anchors_ = anchors;
+}
+
+// An anchor is a spring to a point that never moves: its force k (x* - x_i) on i, and its
+// block -k I of K at (i, i).
+void Simulation::add_anchors(const VectorXd& q, VectorXd& f, Eigen::SparseMatrix<double>& K) const {
+  for (const Anchor& a : anchors_) {
+    f.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
+    for (int c = 0; c < 3; ++c) K.coeffRef(3 * a.vertex + c, 3 * a.vertex + c) -= a.k;
+  }
+}
+
 bool Simulation::any_spring_compressed(const VectorXd& q) const {
   const Mesh& mesh = scene_.mesh;
   for (Eigen::Index j = 0; j < mesh.springs(); ++j)
@@ -140,9 +154,10 @@ MeshState Simulation::step(const MeshState& s) {
   const Mesh& mesh = scene_.mesh;
   require_size("state q", s.q.size(), 3 * mesh.vertices());
   require_size("state v", s.v.size(), 3 * mesh.vertices());
-  const VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
-                     gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
-  const Eigen::SparseMatrix<double> K = stiffness(s.q);
+  VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
+               gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
+  Eigen::SparseMatrix<double> K = stiffness(s.q);
+  add_anchors(s.q, f, K);
   check_step_matrix(s.q, K, steps_taken_ + 1);
   MeshState next = scene_.pinned.size() > 0
                        ? reduced_step(s.q, s.v, M_step_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)

@@ -1,6 +1,7 @@
 // The given driver of a mass-spring scene (wb/scene.h), built from the exercises of chapters
 // 5-7: each step assembles the spring force plus gravity (and the scene's damping) and the
-// stiffness (with chapter 5's exact or projected spring Hessian, as the scene says), checks
+// stiffness (with chapter 5's exact or projected spring Hessian, as the scene says) with the
+// anchors (outside springs to points, e.g. a mouse) set between steps, checks
 // that the step's matrix is positive definite, then takes the linearly-implicit step, reduced
 // to the free coordinates when something is pinned (and the plain chapter 6 step when nothing
 // is). Given code, not an exercise.
@@ -64,6 +65,11 @@ class Simulation {
   /// and always with the projected Hessian, it is positive definite by construction), and
   /// wb::Diverged when the new state is not finite.
   MeshState step(const MeshState& s);
+  /// The anchors (wb/scene.h) the next steps include, replacing the previous ones ({} removes
+  /// them): each adds k (x* - x_i) to f and -k I to K at (i, i) (eq. 6.4, 6.5 for a spring
+  /// whose other end never moves). Throws std::invalid_argument for an anchor out of range.
+  void set_anchors(const std::vector<Anchor>& anchors);
+
   /// `steps` steps from `start`: the states at steps 0, every, 2 every, ... (start included).
   std::vector<MeshState> run(const MeshState& start, int steps, int every = 1);
 
@@ -74,6 +80,7 @@ class Simulation {
 
  private:
   Eigen::SparseMatrix<double> stiffness(const VectorXd& q) const;
+  void add_anchors(const VectorXd& q, VectorXd& f, Eigen::SparseMatrix<double>& K) const;
   bool any_spring_compressed(const VectorXd& q) const;
   void check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<double>& K, long step);
 
@@ -83,6 +90,7 @@ class Simulation {
   std::shared_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
   Eigen::Index analysed_nonzeros_ = -1;
   long steps_taken_ = 0;
+  std::vector<Anchor> anchors_;
 };
 
 }  // namespace wb

@@ -21,6 +21,14 @@ void validate_pins(long n, const Eigen::VectorXi& pinned) {
                                 "): leave at least one free, or there is nothing to simulate");
 }
 
+void validate_anchors(long n, const std::vector<Anchor>& anchors) {
+  for (const Anchor& a : anchors) {
+    require_index("anchored vertex", a.vertex, n);
+    require_finite("anchor target", Eigen::VectorXd(a.target));
+    require_positive("anchor stiffness k", a.k);
+  }
+}
+
 Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
              double damping_, Hessian hessian_)
     : mesh(std::move(mesh_)), pinned(std::move(pinned_)), g(g_), dt(dt_), damping(damping_),

@@ -2,7 +2,7 @@
 # stress tests (fixed thresholds, no timings), the benchmarks' systems, and "no allocation in
 # the step loop". Plain GoogleTest TESTs (not graded), one process per test, label "stress".
 add_executable(test_sim test_fast_vs_reference.cpp test_stability.cpp test_bench_problems.cpp
-                        test_adaptive.cpp)
+                        test_adaptive.cpp test_anchors.cpp)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(test_sim PRIVATE wb_sim GSL::gsl Boost::headers GTest::gtest_main wb_warnings)
 gtest_discover_tests(test_sim TEST_PREFIX "sim." DISCOVERY_MODE PRE_TEST

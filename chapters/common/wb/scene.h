@@ -33,6 +33,21 @@ struct Scene {
         double damping_ = 0, Hessian hessian_ = Hessian::exact);
 };
 
+/// A zero-rest-length spring from vertex i to a point x* fixed in space, of stiffness k: a hand
+/// (the demo's mouse) or a hook pulling the mesh. Its force on i is k (x* - x_i), its block of
+/// K = df/dq is -k I at (i, i), so an implicit step that takes it into its matrix stays stable
+/// at any k dt^2 / m. Not part of a scene's energy (it is an outside force); on a pinned vertex
+/// it does nothing.
+struct Anchor {
+  int vertex = -1;                                     ///< i, in [0, #V)
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();    ///< x*, finite
+  double k = 0;                                        ///< > 0, N/m
+};
+
+/// Throws std::invalid_argument unless every anchor's vertex is in [0, n), its target finite
+/// and its stiffness > 0.
+void validate_anchors(long n, const std::vector<Anchor>& anchors);
+
 /// The vertex indices of the grid_cloth(nx, ny, ...) corners (i, j) = (0, ny-1) and
 /// (nx-1, ny-1): the two corners of the edge y = height, where a hanging cloth is pinned.
 Eigen::VectorXi top_corners(int nx, int ny);

@@ -16,6 +16,10 @@
 //   * a linear scene (every rest length 0: K is constant) factorises M - dt^2 K once;
 //   * the solver of the implicit step can be chosen by measurement (Solver::automatic).
 //
+// Outside forces: anchors (wb/scene.h: zero-rest-length springs from a vertex to a point, e.g.
+// the demo's mouse) set between steps with set_anchors(); every integrator adds their forces,
+// and the implicit step takes their stiffness into its matrix, so a stiff pull stays stable.
+//
 // Damping is mass-proportional (f_d = -alpha M v, "air drag"); the implicit step treats it
 // implicitly, ((1 + dt alpha) M - dt^2 K) v+ = M v + dt f, which is chapter 6's step (eq. 6.7)
 // when alpha = 0.
@@ -126,6 +130,15 @@ class Simulator {
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   Energy energy() const;
 
+  /// The anchors the next steps include (replacing the previous ones; {} removes them): each
+  /// adds k (x* - x_i) to f and, in the implicit step, -k I to K at (i, i), i.e. dt^2 k I to
+  /// the diagonal block of vertex i in (1 + dt alpha) M - dt^2 K. An anchor on a pinned vertex
+  /// does nothing. Not in energy() (an outside force). Throws std::invalid_argument for an
+  /// anchor out of range, and with the energy safeguard (max_newton_iterations > 1), whose
+  /// line search knows only the scene's own energy.
+  void set_anchors(const std::vector<Anchor>& anchors);
+  const std::vector<Anchor>& anchors() const { return anchors_; }
+
   /// The largest stable time step of this explicit integrator on the scene linearised at the
   /// start state (omega_max by Lanczos on M^-1 K): 2/omega (symplectic Euler),
   /// 2 sqrt 2 / omega (RK4), with damping the bound of the top mode; infinite for the
@@ -156,12 +169,14 @@ class Simulator {
   bool gravity_term_ = true, damping_term_ = true, linear_ = false;
   Solver solver_ = Solver::ldlt;
   std::unique_ptr<Implicit> imp_;
+  std::vector<Anchor> anchors_;
   PhaseTimes times_;
   long steps_ = 0;
   double energy_limit_ = std::numeric_limits<double>::infinity();
   mutable double stable_dt_ = -1, omega_ = -1;
 
   void accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a);
+  void add_anchor_forces(const Eigen::VectorXd& q, Eigen::VectorXd& f) const;  // f += k (x* - x_i)
   double explicit_step();      // returns T after the step
   double rk4_nystrom_step();   // RK4 without velocity stages, fused passes; returns T
   void implicit_step();

@@ -119,7 +119,8 @@ class PreconditionedCG {
   void prepare(const BlockCsr& A);
   /// Solves A x = b from the initial guess in x (warm start) until |b - A x| <= tol |b| (the
   /// recurrence residual). Returns the iterations done, or -1 when CG met a direction p with
-  /// p^T A p <= 0 (A is not positive definite) or did not converge in max_iterations.
+  /// p^T A p <= 0 (A is not positive definite), did not converge in max_iterations, or was
+  /// given a b that is not finite (then relative_residual() is NaN).
   int solve(const BlockCsr& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol,
             int max_iterations);
   double relative_residual() const { return relative_residual_; }
