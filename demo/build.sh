@@ -2,12 +2,16 @@
 # Builds the interactive cloth page: the C++ simulations compiled to WebAssembly with emscripten,
 # and the page (HTML, CSS, a little JS) copied beside them.
 #
-#   demo/build.sh [--student] [--out DIR]
+#   demo/build.sh [--student] [--out DIR] [--bench]
 #
-#   --student  the workbook mode runs the student's chapters 05-07 (chapters/NN/*.cpp) instead
-#              of the reference (solutions/NN/*.cpp + chapters/NN/given_*.cpp)
+#   --student  the workbook mode runs the student's chapters 05-07 (chapters/NN/*.cpp) through
+#              chapter 7's driver (the textbook kernels) instead of the fast engine (sim/) and
+#              the reference (solutions/NN/*.cpp + chapters/NN/given_*.cpp) the page can
+#              switch to (?kernels=textbook)
 #   --out DIR  the build folder (default: build-demo/reference or build-demo/student); the page
 #              goes to DIR/site (serve that folder), the objects to DIR/obj
+#   --bench    also DIR/bench/demo_step.js: the demo's step timed under node (bench/demo_step.cpp,
+#              the page's objects and flags; `./workbook bench --only demo_step` runs it)
 #
 # Objects are recompiled only when their source or any header is newer.
 set -euo pipefail
@@ -16,13 +20,15 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/.." && pwd)"
 BUILD=reference
 OUT=""
+BENCH=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --student) BUILD=student ;;
     --reference) BUILD=reference ;;
     --out) OUT="$2"; shift ;;
     --out=*) OUT="${1#--out=}" ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --bench) BENCH=1 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "build.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -55,7 +61,8 @@ for ch in "${WORKBOOK_CHAPTERS[@]}"; do
   fi
 done
 if [[ $have_workbook == 1 ]]; then
-  SOURCES+=("$HERE/src/implicit_cloth.cpp" "$HERE/src/bindings_workbook.cpp")
+  SOURCES+=("$HERE/src/implicit_cloth.cpp" "$HERE/src/bindings_workbook.cpp"
+            "$HERE/src/textbook_kernels.cpp")
   # The given code, but for obj.cpp: the demo reads no OBJ file, and tinyobjloader is a
   # native library.
   for src in "$ROOT"/chapters/common/*.cpp; do
@@ -75,6 +82,17 @@ if [[ $have_workbook == 1 ]]; then
       SOURCES+=("$ROOT"/chapters/$ch/*.cpp)
     fi
   done
+  if [[ $BUILD == reference ]]; then
+    # The fast engine, sim/: its portable code (its AVX variant and SSE2 force kernel are x86
+    # only; see SIMD below).
+    SOURCES+=("$HERE/src/fast_kernels.cpp")
+    for src in "$ROOT"/sim/*.cpp; do
+      [[ "$(basename "$src")" == adaptive.cpp ]] || SOURCES+=("$src")  # the demo has no adaptive pairs
+    done
+    INCLUDES+=(-I"$ROOT/sim/include")
+  else
+    DEFINES+=(-DDEMO_STUDENT -DDEMO_NO_FAST_ENGINE)
+  fi
 else
   echo "build.sh: chapters 05-07 are not all there yet: building the article mode only" >&2
   DEFINES+=(-DDEMO_NO_WORKBOOK)
@@ -86,8 +104,15 @@ if [[ $BUILD == student ]]; then
 else
   CHECKS=(-DNDEBUG)
 fi
-CXXFLAGS=(-std=c++17 -O2 "${CHECKS[@]}" -fexceptions -Wall -Wno-unused-parameter "${DEFINES[@]}" "${INCLUDES[@]}")
-LDFLAGS=(-O2 -fexceptions --bind -sMODULARIZE=1 -sEXPORT_NAME=createClothModule
+# WebAssembly SIMD (-msimd128): DEMO_SIMD=1 lets the compiler vectorise the step's loops with
+# it. Off by default: measured under node, the demo's step was as fast without (within the
+# noise of this shared machine, demo/README.md), and a browser without wasm SIMD could not
+# load the page at all. (Not -msse2 either, which would turn on the SSE2 intrinsics of sim's
+# force kernel: emscripten's emulation lacks headers that Eigen 3.4 then includes.)
+SIMD=()
+[[ ${DEMO_SIMD:-0} == 1 ]] && SIMD=(-msimd128)
+CXXFLAGS=(-std=c++17 -O2 "${SIMD[@]}" "${CHECKS[@]}" -fexceptions -Wall -Wno-unused-parameter "${DEFINES[@]}" "${INCLUDES[@]}")
+LDFLAGS=(-O2 "${SIMD[@]}" -fexceptions --bind -sMODULARIZE=1 -sEXPORT_NAME=createClothModule
          -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sFILESYSTEM=0)
 
 # ---------------------------------------------------------------- compile (incremental)
@@ -97,24 +122,30 @@ mkdir -p "$OBJ"
 newest_header=0
 while IFS= read -r -d '' h; do
   t=$(stat -c %Y "$h"); (( t > newest_header )) && newest_header=$t
-done < <(find "$HERE/src" "$ROOT/chapters" -name '*.h' -print0)
+done < <(find "$HERE/src" "$ROOT/chapters" "$ROOT/sim" -name '*.h' -print0)
 flags_stamp="$OBJ/flags.txt"
 printf '%s\n' "${CXXFLAGS[@]}" > "$flags_stamp.new"
 if ! cmp -s "$flags_stamp.new" "$flags_stamp"; then rm -f "$OBJ"/*.o; mv "$flags_stamp.new" "$flags_stamp"; else rm -f "$flags_stamp.new"; fi
 
-OBJECTS=()
-compiled=0
-for src in "${SOURCES[@]}"; do
-  rel="${src#"$ROOT"/}"
-  obj="$OBJ/$(echo "$rel" | tr '/' '_').o"
-  OBJECTS+=("$obj")
-  if [[ -f "$obj" && "$obj" -nt "$src" ]] && (( $(stat -c %Y "$obj") >= newest_header )); then
-    continue
-  fi
-  echo "  emcc $rel"
-  emcc "${CXXFLAGS[@]}" -c "$src" -o "$obj"
-  compiled=1
-done
+# compile SOURCE...: each into $OBJ (when it or a header is newer), its object in OBJECTS;
+# compiled=1 when any was.
+compile() {
+  OBJECTS=()
+  compiled=0
+  local src rel obj
+  for src in "$@"; do
+    rel="${src#"$ROOT"/}"
+    obj="$OBJ/$(echo "$rel" | tr '/' '_').o"
+    OBJECTS+=("$obj")
+    if [[ -f "$obj" && "$obj" -nt "$src" ]] && (( $(stat -c %Y "$obj") >= newest_header )); then
+      continue
+    fi
+    echo "  emcc $rel"
+    emcc "${CXXFLAGS[@]}" -c "$src" -o "$obj"
+    compiled=1
+  done
+}
+compile "${SOURCES[@]}"
 
 # ---------------------------------------------------------------- link and copy the page
 SITE="$OUT/site"
@@ -128,3 +159,24 @@ cat > "$SITE/build.json" <<EOF
 {"build": "$BUILD", "workbook": $([[ $have_workbook == 1 ]] && echo true || echo false)}
 EOF
 echo "demo built ($BUILD): $SITE/index.html"
+
+# ---------------------------------------------------------------- the step under node (--bench)
+if [[ $BENCH == 1 ]]; then
+  [[ $have_workbook == 1 && $BUILD == reference ]] || {
+    echo "build.sh: --bench needs the reference build with chapters 05-07" >&2; exit 1; }
+  bench_sources=("$ROOT/bench/demo_step.cpp" "$ROOT/bench/harness.cpp")
+  for src in "${SOURCES[@]}"; do  # the page's objects but the page's own (its bindings)
+    [[ "$(basename "$src")" == bindings_* || "$(basename "$src")" == verlet_cloth.cpp ]] || bench_sources+=("$src")
+  done
+  CXXFLAGS+=(-I"$ROOT/bench")
+  compile "${bench_sources[@]}"
+  mkdir -p "$OUT/bench"
+  if [[ $compiled == 1 || ! -f "$OUT/bench/demo_step.js" ]]; then
+    echo "  emcc -> bench/demo_step.js (node)"
+    # NODERAWFS: the program writes its CSV into the real folder given by --out; SINGLE_FILE:
+    # the wasm inside the .js (this emscripten would fetch() a path, which node 18+ refuses)
+    emcc -O2 "${SIMD[@]}" -fexceptions -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 \
+      "${OBJECTS[@]}" -o "$OUT/bench/demo_step.js"
+  fi
+  echo "demo step benchmark built: node $OUT/bench/demo_step.js --out DIR"
+fi

@@ -1,5 +1,5 @@
 // The JavaScript face of the workbook's implicit cloth (embind). Every call is safe: the
-// chapters' exceptions are caught inside ImplicitCloth and reported by status().
+// kernels' exceptions are caught inside ImplicitCloth and reported by status().
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -16,6 +16,9 @@ using emscripten::val;
 
 class WorkbookDemo {
  public:
+  /// kernels: "fast" (the fast engine, where this build has it) or "textbook".
+  explicit WorkbookDemo(std::string kernels)
+      : cloth_(kernels == "textbook" || !have_fast_engine() ? Kernels::textbook : Kernels::fast) {}
   void set_params(double k, double damping, double dt, double mass, double n) {
     ImplicitParams p;
     p.k = k;
@@ -47,8 +50,8 @@ class WorkbookDemo {
     };
     range("k", ImplicitParams::kMin, ImplicitParams::kMax, 50);
     range("damping", ImplicitParams::kDampingMin, ImplicitParams::kDampingMax, 0.05);
-    range("dt", ImplicitParams::kDtMin, ImplicitParams::kDtMax, 0.001);
-    range("mass", ImplicitParams::kMassMin, ImplicitParams::kMassMax, 0.001);
+    range("dt", ImplicitParams::kDtMin, ImplicitParams::kDtMax, 0);  // 0: any (1/60 is a value)
+    range("mass", ImplicitParams::kMassMin, ImplicitParams::kMassMax, 0.5);
     range("n", ImplicitParams::kNMin, ImplicitParams::kNMax, 1);
     return out;
   }
@@ -59,6 +62,9 @@ class WorkbookDemo {
     return cloth_.status().state == Status::kOk;
   }
   void reset() { cloth_.reset(); }
+  /// Which kernels step the cloth, e.g. "fast engine (sim/, CG, multigrid)".
+  std::string kernels() const { return cloth_.kernels(); }
+  static bool has_fast_engine() { return have_fast_engine(); }
   double energy() { return cloth_.energy(); }
   /// {state: 'ok' | 'not_implemented' | 'diverged' | 'error', message, exercise, file, steps}
   val status() const {
@@ -104,12 +110,14 @@ class WorkbookDemo {
 EMSCRIPTEN_BINDINGS(workbook_demo) {
   using demo::WorkbookDemo;
   emscripten::class_<WorkbookDemo>("WorkbookDemo")
-      .constructor<>()
+      .constructor<std::string>()
       .function("setParams", &WorkbookDemo::set_params)
       .function("params", &WorkbookDemo::params)
       .class_function("bounds", &WorkbookDemo::bounds)
       .function("step", &WorkbookDemo::step)
       .function("reset", &WorkbookDemo::reset)
+      .function("kernels", &WorkbookDemo::kernels)
+      .class_function("hasFastEngine", &WorkbookDemo::has_fast_engine)
       .function("energy", &WorkbookDemo::energy)
       .function("status", &WorkbookDemo::status)
       .function("grab", &WorkbookDemo::grab)

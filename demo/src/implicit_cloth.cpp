@@ -1,5 +1,8 @@
 #include "implicit_cloth.h"
 
+#include "wb/core.h"
+#include "wb/mesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,8 +20,8 @@ double bound(double value, double lo, double hi, double fallback) {
 
 const Eigen::Vector3d kGravity(0, -9.81, 0);  // the cloth hangs in the x-y plane, y up
 
-// Energy past this many times the scene's own scale (its energy at rest, its weight lifted by
-// its size, and the mouse spring stretched across the view) means the simulation has diverged.
+// Energy past this many times the scene's own scale (its weight lifted by its size, and the
+// mouse spring stretched across the view) means the simulation has diverged.
 constexpr double kEnergyBound = 100;
 constexpr double kViewSize = 2.0;  // metres: about the width of the view
 
@@ -35,118 +38,106 @@ ImplicitParams ImplicitParams::bounded() const {
   return p;
 }
 
-ImplicitCloth::ImplicitCloth(const ImplicitParams& params) : params_(params.bounded()) { reset(); }
+wb::Scene cloth_scene(const ImplicitParams& p) {
+  const int n = p.n;
+  const double side = ImplicitCloth::kSide;
+  wb::Mesh mesh = wb::grid_cloth(n, n, side, side, {p.k, p.k / 10, 0}, p.mass);
+  mesh.X.col(0).array() -= side / 2;
+  mesh.X.col(1).array() -= side;
+  return wb::Scene(std::move(mesh), wb::top_corners(n, n), kGravity, p.dt, p.damping,
+                   wb::Hessian::projected);
+}
+
+// ---------------------------------------------------------------- the scene and its kernels
+ImplicitCloth::ImplicitCloth(Kernels kernels, const ImplicitParams& params)
+    : kind_(kernels), asked_(params.bounded()) {
+  reset();
+}
 
 void ImplicitCloth::set_params(const ImplicitParams& params) {
   const ImplicitParams p = params.bounded();
-  const bool rebuild = p.n != params_.n || !scene_;
-  params_ = p;
+  const bool rebuild = p.n != asked_.n || !kernels_;
+  asked_ = p;
   if (rebuild) {
     reset();
   } else {
-    scene_->dt = p.dt;
-    guarded([&] { set_material(); });
+    const Eigen::VectorXd q = kernels_->q(), v = kernels_->v();
+    build(&q, &v);
   }
 }
 
-// An n x n grid cloth (wb::grid_cloth, structural springs like the article's demo) of side
-// 1 m, centred on x = 0 with its top edge at y = 0, pinned at the top corners and middle.
+ImplicitParams ImplicitCloth::params() const {
+  if (!kernels_) return asked_;
+  const SceneValues s = kernels_->values();
+  ImplicitParams p;
+  p.k = s.k, p.damping = s.damping, p.dt = s.dt, p.mass = s.mass, p.n = asked_.n;
+  return p;
+}
+
+// The cloth at rest: its springs and pins for the page, and the kernels.
 void ImplicitCloth::reset() {
   status_ = Status();
   steps_ = 0;
   grabbed_ = -1;
   guarded([&] {
-    const int n = params_.n;
-    wb::Mesh mesh = wb::grid_cloth(n, n, kSide, kSide, {params_.k, 0, 0}, params_.mass * n * n);
-    mesh.X.col(0).array() -= kSide / 2;
-    mesh.X.col(1).array() -= kSide;
-    Eigen::VectorXi pinned(3);
-    pinned << (n - 1) * n, (n - 1) * n + n / 2, n * n - 1;
-    scene_ = std::make_unique<wb::Scene>(std::move(mesh), pinned, kGravity, params_.dt);
-    state_ = wb::rest_state(*scene_);
-    const wb::Mesh& m = scene_->mesh;
-    springs_.assign(static_cast<std::size_t>(2 * m.springs()), 0);
-    for (Eigen::Index j = 0; j < m.springs(); ++j) {
-      springs_[static_cast<std::size_t>(2 * j)] = m.E(j, 0);
-      springs_[static_cast<std::size_t>(2 * j + 1)] = m.E(j, 1);
-    }
+    const wb::Mesh mesh = cloth_scene(asked_).mesh;  // the drawing's lines: structural springs
+    springs_.clear();
+    for (Eigen::Index j = 0; j < mesh.springs(); ++j)
+      if (mesh.k[j] == asked_.k) springs_.insert(springs_.end(), {mesh.E(j, 0), mesh.E(j, 1)});
+    const Eigen::VectorXi pinned = wb::top_corners(asked_.n, asked_.n);
     pins_.assign(pinned.data(), pinned.data() + pinned.size());
-    // In chapter order, so that a student's build names the first exercise still to write:
-    set_material();                                      // chapter 5's energies, 6's M
-    P_ = wb::selection_matrix(n * n, scene_->pinned);  // q^ = P q             (eq. 7.1)
+  });
+  build(nullptr, nullptr);
+}
+
+// The kernels on the scene of the sliders, from the state (q, v), or at rest.
+void ImplicitCloth::build(const Eigen::VectorXd* q, const Eigen::VectorXd* v) {
+  guarded([&] {
+    kernels_.reset();  // no kernels (and q() empty) if the new ones cannot be made
+    std::unique_ptr<ClothKernels> next = make_kernels(kind_, cloth_scene(asked_));
+    if (q && v) next->set_state(*q, *v);
+    kernels_ = std::move(next);
+    energy_limit_ = kEnergyBound * (asked_.mass * kGravity.norm() * kSide +
+                                    asked_.k * kViewSize * kViewSize);
+    pull();
   });
 }
 
-// Stiffness and masses from the sliders, and what depends on them.
-void ImplicitCloth::set_material() {
-  wb::Mesh& m = scene_->mesh;
-  m.k.setConstant(params_.k);
-  m.m.setConstant(params_.mass);
-  k_mouse_ = params_.k;
-  energy_scale_ = std::abs(wb::mesh_energy(*scene_, wb::rest_state(*scene_)).total()) +
-                  params_.mass * count() * kGravity.norm() * kSide +
-                  k_mouse_ * kViewSize * kViewSize;
-  M_ = wb::mass_matrix(m.m);  // M = diag(m_i I)                                  (eq. 6.1)
+std::string ImplicitCloth::kernels() const {
+  return kernels_ ? kernels_->description() : describe(kind_);
+}
+
+const Eigen::VectorXd& ImplicitCloth::q() const {
+  static const Eigen::VectorXd none;
+  return kernels_ ? kernels_->q() : none;
 }
 
 // ---------------------------------------------------------------- one time step
-// The article's linearly-implicit Euler, reduced to the free coordinates by the pins:
-//   P (M - dt^2 K) P^T v^+ = P M v + dt P f,   q+ = q + dt P^T v^+            (eq. 7.4, 7.5)
 void ImplicitCloth::step() {
-  if (status_.state != Status::kOk) return;
+  if (status_.state != Status::kOk || !kernels_) return;
   guarded([&] {
-    const Eigen::VectorXd f = forces(state_);
-    const Eigen::SparseMatrix<double> K = stiffness(state_);
-    const wb::MeshState next = wb::reduced_step(state_.q, state_.v, M_, K, f, P_, params_.dt);
-    if (next.q.size() != state_.q.size() || next.v.size() != state_.v.size())
-      throw std::length_error("reduced_step returned q+ and v+ of sizes " +
-                              std::to_string(next.q.size()) + " and " +
-                              std::to_string(next.v.size()) + "; both must be 3n = " +
-                              std::to_string(state_.q.size()));
-    if (diverged(next)) return;
-    state_ = next;
+    kernels_->step();
     ++steps_;
+    watch();
   });
-}
-
-// f: the springs' force sum_j E_j^T f_j (eq. 6.4), gravity m_i g, damping -c M v, and the
-// mouse's spring pulling the grabbed particle towards the cursor.
-Eigen::VectorXd ImplicitCloth::forces(const wb::MeshState& s) const {
-  const wb::Mesh& m = scene_->mesh;
-  Eigen::VectorXd f = wb::assemble_forces(s.q, m.E, m.l0, m.k) +
-                      wb::gravity_forces(s.q, m.m, scene_->g) - params_.damping * (M_ * s.v);
-  if (grabbed_ >= 0) f.segment<3>(3 * grabbed_) += k_mouse_ * (cursor_ - s.q.segment<3>(3 * grabbed_));
-  return f;
-}
-
-// K = df/dq: the springs' sum_j E_j^T K_j E_j (eq. 6.5), and -k_mouse I on the grabbed
-// particle (gravity and damping do not depend on q).
-Eigen::SparseMatrix<double> ImplicitCloth::stiffness(const wb::MeshState& s) const {
-  const wb::Mesh& m = scene_->mesh;
-  Eigen::SparseMatrix<double> K = wb::assemble_stiffness(s.q, m.E, m.l0, m.k);
-  if (grabbed_ >= 0)
-    for (int c = 0; c < 3; ++c) K.coeffRef(3 * grabbed_ + c, 3 * grabbed_ + c) -= k_mouse_;
-  return K;
 }
 
 // A state that is not finite, or whose energy ran far past anything the scene can hold, stops
 // the simulation with a message instead of being drawn.
-bool ImplicitCloth::diverged(const wb::MeshState& next) {
-  const long step = steps_ + 1;
-  if (!next.q.allFinite() || !next.v.allFinite()) {
-    throw wb::Diverged("linearly-implicit Euler", step, params_.dt,
-                       std::numeric_limits<double>::infinity());
-  }
-  const double E = wb::mesh_energy(*scene_, next).total();
-  const double limit = kEnergyBound * energy_scale_;
-  if (std::abs(E) <= limit) return false;
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "The cloth diverged at step %ld (dt = %g s): its energy reached %.3g J, far past "
-                "the %.3g J this scene can hold.",
-                step, params_.dt, E, limit);
+void ImplicitCloth::watch() {
+  const double E = kernels_->energy();
+  if (std::abs(E) <= energy_limit_) return;
+  char text[240];
+  if (!std::isfinite(E))
+    std::snprintf(text, sizeof text,
+                  "The cloth diverged at step %ld (dt = %g s): its state is no longer finite.",
+                  steps_, params().dt);
+  else
+    std::snprintf(text, sizeof text,
+                  "The cloth diverged at step %ld (dt = %g s): its energy reached %.3g J, far past "
+                  "the %.3g J this scene can hold.",
+                  steps_, params().dt, E, energy_limit_);
   status_ = {Status::kDiverged, text, "", ""};
-  return true;
 }
 
 template <class F>
@@ -168,18 +159,19 @@ void ImplicitCloth::guarded(F&& body) {
 
 double ImplicitCloth::energy() {
   double E = std::numeric_limits<double>::quiet_NaN();
-  if (status_.state == Status::kOk) guarded([&] { E = wb::mesh_energy(*scene_, state_).total(); });
+  if (status_.state == Status::kOk && kernels_) guarded([&] { E = kernels_->energy(); });
   return E;
 }
 
 // ---------------------------------------------------------------- mouse
 int ImplicitCloth::grab(double x, double y, double radius) {
   grabbed_ = -1;
-  if (!scene_ || !std::isfinite(x) || !std::isfinite(y)) return -1;
+  if (!kernels_ || !std::isfinite(x) || !std::isfinite(y)) return -1;
+  const Eigen::VectorXd& q = kernels_->q();
   double best = radius * radius;
   for (int i = 0; i < count(); ++i) {
     if (std::find(pins_.begin(), pins_.end(), i) != pins_.end()) continue;  // pins never move
-    const double dx = state_.q[3 * i] - x, dy = state_.q[3 * i + 1] - y;
+    const double dx = q[3 * i] - x, dy = q[3 * i + 1] - y;
     if (dx * dx + dy * dy <= best) {
       best = dx * dx + dy * dy;
       grabbed_ = i;
@@ -190,13 +182,32 @@ int ImplicitCloth::grab(double x, double y, double radius) {
 }
 
 void ImplicitCloth::drag_to(double x, double y) {
-  if (std::isfinite(x) && std::isfinite(y)) cursor_ = Eigen::Vector3d(x, y, 0);
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
+  cursor_ = Eigen::Vector3d(x, y, 0);
+  pull();
+}
+
+void ImplicitCloth::release() {
+  grabbed_ = -1;
+  pull();
+}
+
+// The mouse as the kernels' anchor: the grabbed particle on a spring of stiffness k to the cursor.
+void ImplicitCloth::pull() {
+  if (!kernels_) return;
+  if (grabbed_ < 0) return kernels_->set_anchors({});
+  kernels_->set_anchors({wb::Anchor{grabbed_, cursor_, params().k}});
 }
 
 void ImplicitCloth::corrupt(bool nan) {
+  if (!kernels_ || count() == 0) return;
   const int i = 0;  // the bottom-left particle: never pinned
-  if (state_.v.size() < 3) return;
-  state_.v[3 * i] = nan ? std::numeric_limits<double>::quiet_NaN() : 1e6;
+  Eigen::VectorXd q = kernels_->q(), v = kernels_->v();
+  if (nan)
+    q[3 * i] = 1e200;  // its springs' l^2 overflows: the next step's forces are not finite
+  else
+    v[3 * i] = 1e6;
+  guarded([&] { kernels_->set_state(q, v); });
 }
 
 }  // namespace demo

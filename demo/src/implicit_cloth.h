@@ -1,20 +1,17 @@
 // The workbook's own cloth: the implicit mass-spring system of chapters 5-7, hanging in the
-// x-y plane (y up, metres, seconds) from three pins, pulled by the mouse through a spring.
+// x-y plane (y up, metres, seconds) from its two top corners, pulled by the mouse.
 //
-// Every physical quantity comes from the chapters' code, reference or the student's, whichever
-// was compiled in: the springs' forces and stiffness (chapters 5-6), the mass matrix (6), the
-// selection matrix of the free coordinates and the reduced linearly-implicit step (7), the
-// energies (5, through the given mesh_energy). The demo adds only what a person at the screen
-// needs: damping, the mouse spring, and a watch for divergence.
+// The demo builds the scene (cloth_scene) and steps it through one of two sets of kernels
+// (cloth_kernels.h): the fast engine of sim/ (the reference build's default) or chapter 7's
+// driver on chapters 5-7's functions (the reference's, or the student's). It adds only what a
+// person at the screen needs: the mouse (an anchor of the kernels' step) and a watch for
+// divergence. Damping, dt, masses and stiffnesses live in the kernels' scene.
 #pragma once
 
-#include "assembly.h"
-#include "pins.h"
-#include "simulate.h"
-#include "wb/mesh.h"
+#include "cloth_kernels.h"
 #include "wb/scene.h"
 
-#include <Eigen/Sparse>
+#include <Eigen/Core>
 
 #include <memory>
 #include <string>
@@ -24,21 +21,29 @@ namespace demo {
 
 /// The workbook mode's sliders, with their defaults and bounds.
 struct ImplicitParams {
-  double k = 1000;      ///< stiffness of every (structural) spring, N/m
-  double damping = 0.2; ///< mass-proportional damping c: the force -c M v, 1/s
-  double dt = 0.01;     ///< time step, s
-  double mass = 0.01;   ///< m: the mass of each particle, kg
-  int n = 32;           ///< the cloth is an n x n grid of particles
+  double k = 1000;       ///< stiffness of the structural springs (shear: a tenth of it), N/m
+  double damping = 0.2;  ///< mass-proportional damping alpha: the force -alpha M v, 1/s
+  double dt = 1.0 / 60;  ///< time step, s
+  double mass = 10;      ///< the cloth's total mass, kg (each particle: mass / n^2)
+  int n = 32;            ///< the cloth is an n x n grid of particles
 
   static constexpr double kMin = 50, kMax = 5000;
   static constexpr double kDampingMin = 0, kDampingMax = 5;
   static constexpr double kDtMin = 0.001, kDtMax = 0.04;
-  static constexpr double kMassMin = 0.001, kMassMax = 0.1;
-  static constexpr int kNMin = 4, kNMax = 40;
+  static constexpr double kMassMin = 1, kMassMax = 100;
+  static constexpr int kNMin = 4, kNMax = 64;
 
   /// Every value clamped into its slider's range (a non-finite one keeps the default).
   ImplicitParams bounded() const;
 };
+
+/// The demo's cloth as a scene: an n x n wb::grid_cloth of side 1 m (structural springs k,
+/// shear k/10, no bend) of total mass `mass` (so that it hangs alike at every n: a column's
+/// load and its springs in series both go as 1/n), centred on x = 0 with its top edge at y = 0,
+/// pinned at its two top corners, gravity -9.81 m/s^2 along y, the step dt, damping alpha and
+/// the projected spring Hessian (a pull compresses springs: the exact one would make the step
+/// matrix indefinite). The parameters are taken as given (bound them first).
+wb::Scene cloth_scene(const ImplicitParams& p);
 
 /// Why the simulation stopped, if it did.
 struct Status {
@@ -52,55 +57,58 @@ class ImplicitCloth {
  public:
   static constexpr double kSide = 1.0;  ///< the cloth is 1 m x 1 m at rest, its top edge at y = 0
 
-  explicit ImplicitCloth(const ImplicitParams& params = ImplicitParams());
+  explicit ImplicitCloth(Kernels kernels = Kernels::fast, const ImplicitParams& params = ImplicitParams());
 
-  /// Sets the sliders (bounded). A new grid size rebuilds the cloth at rest; the others apply
-  /// from the next step, to the cloth as it is.
+  /// Sets the sliders (bounded). A new grid size rebuilds the cloth at rest; the others build
+  /// the kernels anew on the new scene, from the cloth's state as it is.
   void set_params(const ImplicitParams& params);
-  const ImplicitParams& params() const { return params_; }
+  /// The sliders as the kernels' scene holds them (the values asked for while there is none).
+  ImplicitParams params() const;
 
   /// The cloth anew, flat and at rest, hanging from its pins.
   void reset();
 
-  /// One time step (see the .cpp: forces, stiffness, reduced step, divergence watch). Does
-  /// nothing once status() is not ok; an exception from the chapters' code is caught into it.
+  /// One time step of the kernels, then the divergence watch. Does nothing once status() is
+  /// not ok; an exception from the kernels (the chapters' code) is caught into it.
   void step();
 
   /// Total energy of the cloth, T + V_springs + V_gravity (J); NaN when it cannot be computed.
   double energy();
 
-  /// Mouse: the nearest free particle within `radius` of (x, y), or -1.
+  /// Mouse: the nearest free particle within `radius` of (x, y), or -1; it is pulled towards
+  /// the cursor by a spring of the structural stiffness k (an anchor of the step).
   int grab(double x, double y, double radius);
   void drag_to(double x, double y);
-  void release() { grabbed_ = -1; }
+  void release();
   int grabbed() const { return grabbed_; }
 
   const Status& status() const { return status_; }
   long steps_taken() const { return steps_; }
-  int count() const { return params_.n * params_.n; }
-  const Eigen::VectorXd& q() const { return state_.q; }
-  const std::vector<int>& springs() const { return springs_; }  ///< (a0, b0, a1, b1, ...)
+  int count() const { return static_cast<int>(q().size() / 3); }
+  const Eigen::VectorXd& q() const;
+  /// The structural springs' end points (a0, b0, a1, b1, ...): the lines the page draws.
+  const std::vector<int>& springs() const { return springs_; }
   const std::vector<int>& pins() const { return pins_; }
+  /// Which kernels step the cloth, for the page.
+  std::string kernels() const;
 
-  /// Test hooks: make the state diverge, either not finite ("nan") or with a velocity that
-  /// makes the energy explode ("explode").
+  /// Test hooks: make the state diverge, either with a particle so far away that the next
+  /// step's forces are not finite ("nan": the kernels refuse a NaN state itself) or with a
+  /// velocity that makes the energy explode ("explode").
   void corrupt(bool nan);
 
  private:
-  Eigen::VectorXd forces(const wb::MeshState& s) const;
-  Eigen::SparseMatrix<double> stiffness(const wb::MeshState& s) const;
-  bool diverged(const wb::MeshState& next);
-  void set_material();
+  void build(const Eigen::VectorXd* q, const Eigen::VectorXd* v);
+  void watch();
+  void pull();
   template <class F>
   void guarded(F&& body);
 
-  ImplicitParams params_;
-  std::unique_ptr<wb::Scene> scene_;  ///< mesh, pins, gravity, dt (wb/scene.h)
-  Eigen::SparseMatrix<double> M_, P_;
-  wb::MeshState state_;
+  Kernels kind_;
+  ImplicitParams asked_;  ///< the sliders' last values: what the next scene is built from
+  std::unique_ptr<ClothKernels> kernels_;
   std::vector<int> springs_, pins_;
-  double k_mouse_ = 0;
-  double energy_scale_ = 1;
+  double energy_limit_ = 0;
   int grabbed_ = -1;
   Eigen::Vector3d cursor_ = Eigen::Vector3d::Zero();
   Status status_;

@@ -9,7 +9,7 @@
 import { chromium } from "playwright-core";
 import { createServer } from "node:http";
 import { mkdtempSync, mkdirSync, readFileSync, rmSync, statSync, existsSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { loadavg, tmpdir } from "node:os";
 import { extname, join, resolve, sep } from "node:path";
 
 // ---------------------------------------------------------------- arguments
@@ -332,11 +332,12 @@ if (!build.workbook) {
              `the page reports no speed/energy: ${JSON.stringify(st)}`);
       const text = await page.locator("#readout").innerText();
       expect(/ms per step/.test(text) && /steps\/s/.test(text) && /energy/.test(text), `readout: '${text}'`);
-      const capacity = 1000 / st.msPerStep;
-      console.log(`        MEASURED: 32x32 cloth, dt = ${s.params.dt} s: ${st.msPerStep.toFixed(2)} ms per step, ` +
-                  `${st.stepsPerSecond.toFixed(0)} steps/s run (real time), ${capacity.toFixed(0)} steps/s possible ` +
-                  `(${capacity >= 60 ? ">=" : "<"} 60)`);
-      return `readout: "${text}"`;
+      expect(s.kernels && (await page.locator("#controls-workbook").innerText()).includes(s.kernels),
+             `the page does not say which kernels run (${JSON.stringify(s.kernels)})`);
+      const fast = build.build === "reference";
+      expect(fast ? /fast engine/.test(s.kernels) : /your chapter 5-7 code/.test(s.kernels),
+             `the ${build.build} build should run ${fast ? "the fast engine" : "the student's code"}, runs: ${s.kernels}`);
+      return `readout: "${text}"; kernels: ${s.kernels}`;
     });
 
     await check("workbook: the canvas shows the cloth with red pins", async () => {
@@ -349,7 +350,7 @@ if (!build.workbook) {
     await check("workbook: the mouse pulls a particle through a spring; the pins stay put", async () => {
       const before = await state("workbook");
       const n = before.params.n;
-      const target = (n - 1) * n + Math.floor(n / 2);  // bottom row, middle
+      const target = Math.floor(n / 2);  // bottom row, middle
       const VIEW = { scale: 380, x0: 400, y0: 60 };
       const px = VIEW.x0 + VIEW.scale * before.positions[3 * target];
       const py = VIEW.y0 - VIEW.scale * before.positions[3 * target + 1];
@@ -387,9 +388,9 @@ if (!build.workbook) {
       const back = await state("workbook");
       expect(s.params.n === 16 && s.positions.length === 3 * 256, `n = ${s.params.n}, ${s.positions.length / 3} particles`);
       expect(label.includes("Grid n: 16 \u00d7 16"), "the label does not show Grid n: 16 x 16");
-      expect(s.springs === 2 * 16 * 15, `a 16x16 grid has ${2 * 16 * 15} structural springs, got ${s.springs}`);
+      expect(s.springs === 2 * 16 * 15, `a 16x16 grid has ${2 * 16 * 15} structural springs (drawn), got ${s.springs}`);
       expect(back.params.n === 32 && back.positions.length === 3 * 1024, "back to 32 x 32 failed");
-      return "Grid n: 16 x 16 -> 256 particles, 480 springs; back to 32 x 32";
+      return "Grid n: 16 x 16 -> 256 particles, 480 structural springs drawn; back to 32 x 32";
     });
 
     await check("workbook: sliders are bounded (page and C++)", async () => {
@@ -441,7 +442,56 @@ if (!build.workbook) {
       await page.screenshot({ path, fullPage: true });
       return path;
     });
+
+    // The speed of the step at 32^2 and 64^2, dt = 1/60, with every set of kernels this build
+    // has: printed (MEASURED), never asserted. "possible": steps back to back (the page's
+    // step() called in a loop for a second); "run": what the animation took in real time.
+    const kernelSets = build.build === "reference" ? ["fast", "textbook"] : ["textbook"];
+    for (const kernels of kernelSets) {
+      for (const n of [32, 64]) {
+        await check(`workbook: ${n}x${n} cloth, ${kernels} kernels: runs and reports its speed (MEASURED)`, async () => {
+          const shot = kernels === "fast" && n === 64 ? join(shots, "workbook-64.png") : null;
+          const m = await measure(kernels, n, shot);
+          expect(m.status === "ok" && m.steps > 0 && Number.isFinite(m.possible) && Number.isFinite(m.run),
+                 `no speed reported: ${JSON.stringify(m)}`);
+          // the slider's dt, read back from the scene the kernels step (its one home)
+          expect(Math.abs(m.dt - 1 / 60) < 1e-12, `the dt slider set 1/60, the kernels' scene has ${m.dt}`);
+          console.log(`        MEASURED: ${n}x${n} cloth (structural + shear, 2 pins), dt = ${m.dt.toFixed(5)} s, ` +
+                      `${m.kernels}, ${build.build} build: ${m.msPerStep.toFixed(2)} ms per step, ` +
+                      `${m.possible.toFixed(0)} steps/s possible, ${m.run.toFixed(0)} steps/s run (real time); ` +
+                      `load average ${loadavg()[0].toFixed(2)}`);
+          return `${m.steps} steps; readout: "${m.readout}"`;
+        });
+      }
+    }
   }
+}
+
+// The workbook cloth of `kernels` at n x n and dt = 1/60, set through the sliders as a person
+// would; after 3 s of animation, the page's own readout (steps/s in real time) and a second of
+// steps back to back (steps/s possible). A screenshot to `shot` (if given) before the latter.
+async function measure(kernels, n, shot) {
+  await page.goto(`${origin}/index.html?mode=workbook&kernels=${kernels}`);
+  await page.waitForFunction(() => window.demoApp && window.demoApp.ready, null, { timeout: 30000 });
+  await page.evaluate(([n]) => {
+    for (const [id, v] of [["wb-dt", 1 / 60], ["wb-n", n]]) {
+      const input = document.getElementById(id);
+      input.value = String(v);
+      input.dispatchEvent(new Event("input"));
+    }
+  }, [n]);
+  await sleep(3000);
+  if (shot) await page.screenshot({ path: shot, fullPage: true });
+  return page.evaluate(() => {
+    const app = window.demoApp, sim = app.workbook.sim;
+    const t0 = performance.now();
+    let steps = 0;
+    while (performance.now() - t0 < 1000 && sim.step()) ++steps;
+    const ms = (performance.now() - t0) / steps;
+    return { kernels: sim.kernels(), dt: sim.params().dt, status: sim.status().state, steps,
+             msPerStep: ms, possible: 1000 / ms, run: app.stats.stepsPerSecond,
+             readout: document.getElementById("readout").innerText };
+  });
 }
 
 await check("no console errors, page errors or failed requests", async () => {

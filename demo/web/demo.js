@@ -36,7 +36,7 @@ const workbookSliders = [
   { id: "wb-k", key: "k", digits: 0 },
   { id: "wb-damping", key: "damping", digits: 2 },
   { id: "wb-dt", key: "dt", digits: 4 },
-  { id: "wb-mass", key: "mass", digits: 3 },
+  { id: "wb-mass", key: "mass", digits: 1 },
   { id: "wb-n", key: "n", digits: 0, format: (v) => `${v} \u00d7 ${v}` },
 ];
 
@@ -50,7 +50,7 @@ function setupSliders(sliders, bounds, defaults, onChange) {
     const [lo, hi, step] = bounds[s.key];
     input.min = lo;
     input.max = hi;
-    if (step !== undefined) input.step = step;
+    if (step !== undefined) input.step = step > 0 ? step : "any";  // 0: any value (dt = 1/60)
     input.value = s.value !== undefined ? s.value : defaults[s.key];
     s.input = input;
     s.output = document.querySelector(`output[for="${s.id}"]`);
@@ -191,8 +191,11 @@ const workbook = {
   accumulated: 0,
   last: null,
   window: { steps: 0, ms: 0, since: 0 },
+  // The kernels: the fast engine where the build has it, unless the address asks for the
+  // textbook ones (?kernels=textbook); the student's build has only its own (textbook).
   init(Module) {
-    this.sim = new Module.WorkbookDemo();
+    const wanted = new URLSearchParams(location.search).get("kernels");
+    this.sim = new Module.WorkbookDemo(wanted === "textbook" ? "textbook" : "fast");
     const b = Module.WorkbookDemo.bounds();
     const d = this.sim.params();
     setupSliders(workbookSliders, b, d, () => this.apply());
@@ -202,6 +205,7 @@ const workbook = {
   apply() {
     const v = sliderValues(workbookSliders);
     this.sim.setParams(v.k, v.damping, v.dt, v.mass, v.n);
+    document.getElementById("kernels").textContent = this.sim.kernels();
     this.check();
   },
   grab(px, py) { const [x, y] = toWorld(px, py); return this.sim.grab(x, y, 30 / VIEW.scale); },
@@ -270,8 +274,9 @@ const workbook = {
     if (q.length === 0) return;
     const xy = (i) => toPx(q[3 * i], q[3 * i + 1]);
     const n = this.sim.params().n;
+    // (no particle dots past 40 x 40: they would only blur the lines, and cost a frame's time)
     drawCloth(this.sim.count(), xy, this.sim.springs(), this.sim.pins(), this.sim.grabbed(),
-              n <= 24 ? 2 : 1.5);
+              n <= 24 ? 2 : n <= 40 ? 1.5 : 0);
     const g = this.sim.grabbed();
     if (g >= 0) {  // the mouse spring
       const a = xy(g);
@@ -288,7 +293,7 @@ const workbook = {
     return { positions: Array.from(this.sim.positions()), pins: Array.from(this.sim.pins()),
              springs: this.sim.springs().length / 2, grabbed: this.sim.grabbed(),
              params: this.sim.params(), status: this.sim.status(), energy: this.sim.energy(),
-             stats: { ...app.stats }, build: app.build.build };
+             stats: { ...app.stats }, build: app.build.build, kernels: this.sim.kernels() };
   },
   corrupt(how) { this.sim.debugCorrupt(how || "explode"); },
 };
