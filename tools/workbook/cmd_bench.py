@@ -9,6 +9,7 @@ import csv
 import datetime
 import os
 import platform
+import shutil
 import subprocess
 import time
 from pathlib import Path
@@ -36,6 +37,8 @@ BENCHMARKS = [
     ("stability", "stability measured against theory",
      ["stability_z.csv", "stability_dt.csv", "stability_stiff_cloth.csv"],
      [("stability_dt", "stability_dt", {})]),
+    ("demo_step", "the demo's step, native and WebAssembly (node), side by side",
+     ["demo_step.csv"], []),
 ]
 
 
@@ -110,6 +113,66 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, load average {load:.2f} at the start"
 
 
+def shown(x, spec, unit=""):
+    """x formatted with `spec` and `unit`, or "-" when it is NaN (a row without wasm)."""
+    return "-" if x != x else f"{x:{spec}}{unit}"
+
+
+def demo_step(args, build, out):
+    """The demo's step natively (bench_demo_step) and in WebAssembly under node (demo_step.js,
+    built by demo/build.sh --bench with the page's flags), the two programs run one after the
+    other, twice, the minimum of each row kept: demo_step.csv and the section demo_step.md.
+    Without emcc or node (or, with --no-build, without demo_step.js) the wasm rows are left
+    out and the section says so."""
+    wasm_dir = build / "demo-bench"
+    wasm = wasm_dir / "bench" / "demo_step.js"
+    if not args.no_build and shutil.which("emcc"):
+        say("  building the demo's step for node (demo/build.sh --bench) ...")
+        if subprocess.run([str(ROOT / "demo" / "build.sh"), "--reference", "--bench",
+                           "--out", str(wasm_dir)]).returncode != 0:
+            raise WorkbookError("demo/build.sh --bench failed")
+    programs = [("native", [str(build / "bench" / "bench_demo_step")])]
+    if wasm.is_file() and shutil.which("node"):
+        programs.append(("wasm", ["node", str(wasm)]))
+    options = (["--quick"] if args.quick else []) + (["--rounds", str(args.rounds)] if args.rounds else [])
+    best, loads = {}, []
+    for _ in range(2):
+        for platform_name, cmd in programs:
+            loads.append(os.getloadavg()[0])
+            if subprocess.run(cmd + ["--out", str(out)] + options).returncode != 0:
+                raise WorkbookError(f"the demo's step ({platform_name}) failed")
+            for row in read_csv(out / f"demo_step_{platform_name}.csv"):
+                key = (platform_name, int(row["n"]), row["kernels"])
+                if key not in best or float(row["per_step_min"]) < float(best[key]["per_step_min"]):
+                    best[key] = row
+    rows = sorted({(n, k) for _, n, k in best}, key=lambda nk: (nk[0], nk[1] != "fast"))
+    header = ["n", "kernels", "native per step", "wasm per step", "wasm / native", "wasm steps/s"]
+    lines = ["## The demo's step, native and WebAssembly", "",
+             "demo::ImplicitCloth::step (demo/src) on the demo's cloth (n x n, structural + shear, "
+             "two pins, dt = 1/60 s): the fast kernels (sim/) and the textbook ones (chapter 7's "
+             "driver, reference). The same source natively and compiled by demo/build.sh --bench "
+             "(the page's flags) under node, the two programs run alternately twice; minimum per "
+             f"step. Load average {min(loads):.2f} to {max(loads):.2f}.", "",
+             "| " + " | ".join(header) + " |", "|---|" + "---:|" * (len(header) - 1)]
+    if len(programs) == 1:
+        lines[3:3] = ["No wasm rows: emcc or node is missing, or demo_step.js was not built.", ""]
+    with open(out / "demo_step.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["n", "kernels", "description", "native_per_step", "wasm_per_step",
+                    "wasm_over_native", "wasm_steps_per_second"])
+        for n, k in rows:
+            nat, was = best.get(("native", n, k)), best.get(("wasm", n, k))
+            t_n = float(nat["per_step_min"]) if nat else float("nan")
+            t_w = float(was["per_step_min"]) if was else float("nan")
+            description = (nat or was)["description"]
+            w.writerow([n, k, description, t_n, t_w, t_w / t_n, 1 / t_w])
+            lines.append(f"| {n}^2 | {description} | {shown(1e3 * t_n, '.2f', ' ms')} | "
+                         f"{shown(1e3 * t_w, '.2f', ' ms')} | {shown(t_w / t_n, '.2f', 'x')} | "
+                         f"{shown(1 / t_w, '.0f')} |")
+    (out / "demo_step.md").write_text("\n".join(lines) + "\n")
+    say("\n".join(lines))
+
+
 def run(args):
     if args.first_hour:
         return first_hour.run(args)
@@ -141,7 +204,9 @@ def run(args):
             (["--rounds", str(args.rounds)] if args.rounds else [])
         say(f"\n>>> {name}: {what}")
         t0 = time.time()
-        if subprocess.run(cmd).returncode != 0:
+        if name == "demo_step":
+            demo_step(args, build, out)
+        elif subprocess.run(cmd).returncode != 0:
             raise WorkbookError(f"bench_{name} failed")
         for figure, script, extra in plots:
             render(out, figure, script, extra)
