@@ -362,6 +362,7 @@ if (!build.workbook) {
       await page.mouse.move(bx, by, { steps: 10 });
       await sleep(1500);
       const during = await state("workbook");
+      await page.screenshot({ path: join(shots, "workbook-pull.png"), fullPage: true });
       await page.mouse.up();
       expect(during.grabbed >= 0, "nothing was grabbed");
       const g = during.grabbed;
