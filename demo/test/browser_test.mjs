@@ -446,7 +446,7 @@ if (!build.workbook) {
 
     // The speed of the step at 32^2 and 64^2, dt = 1/60, with every set of kernels this build
     // has: printed (MEASURED), never asserted. "possible": steps back to back (the page's
-    // step() called in a loop for a second); "run": what the animation took in real time.
+    // step() called in a loop, the fastest 0.1 s window); "run": the animation, in real time.
     const kernelSets = build.build === "reference" ? ["fast", "textbook"] : ["textbook"];
     for (const kernels of kernelSets) {
       for (const n of [32, 64]) {
@@ -469,8 +469,8 @@ if (!build.workbook) {
 }
 
 // The workbook cloth of `kernels` at n x n and dt = 1/60, set through the sliders as a person
-// would; after 3 s of animation, the page's own readout (steps/s in real time) and a second of
-// steps back to back (steps/s possible). A screenshot to `shot` (if given) before the latter.
+// would; after 3 s of animation, the page's own readout (steps/s in real time) and steps back
+// to back (steps/s possible). A screenshot to `shot` (if given) before the latter.
 async function measure(kernels, n, shot) {
   await page.goto(`${origin}/index.html?mode=workbook&kernels=${kernels}`);
   await page.waitForFunction(() => window.demoApp && window.demoApp.ready, null, { timeout: 30000 });
@@ -485,10 +485,18 @@ async function measure(kernels, n, shot) {
   if (shot) await page.screenshot({ path: shot, fullPage: true });
   return page.evaluate(() => {
     const app = window.demoApp, sim = app.workbook.sim;
+    // steps back to back for 1.5 s, timed in windows of >= 0.1 s: the fastest window's ms per
+    // step (the machine is shared: the minimum is the step's own cost, as in bench/)
     const t0 = performance.now();
-    let steps = 0;
-    while (performance.now() - t0 < 1000 && sim.step()) ++steps;
-    const ms = (performance.now() - t0) / steps;
+    let steps = 0, ms = Infinity;
+    while (performance.now() - t0 < 1500) {
+      const w0 = performance.now();
+      let k = 0;
+      do { if (!sim.step()) break; ++k; } while (performance.now() - w0 < 100);
+      if (k === 0) break;
+      steps += k;
+      ms = Math.min(ms, (performance.now() - w0) / k);
+    }
     return { kernels: sim.kernels(), dt: sim.params().dt, status: sim.status().state, steps,
              msPerStep: ms, possible: 1000 / ms, run: app.stats.stepsPerSecond,
              readout: document.getElementById("readout").innerText };
