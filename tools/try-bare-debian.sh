@@ -12,6 +12,9 @@
 #   --keep      leave the chroot in place afterwards (to look at its build folders)
 # The mirror is the one this machine's apt uses. Prints a summary and exits non-zero when either
 # command failed; the full output is in DIR.log.
+# The whole script is one block, read before it runs: editing this file during a run (it takes
+# half an hour) cannot change what the run does.
+{
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -80,8 +83,6 @@ echo "   $((SECONDS - start)) s"
 echo "== fresh clone of ${commit:0:12} into $root/work/workbook"
 git clone -q --no-local "$here" "$root/work/workbook"
 git -C "$root/work/workbook" checkout -q "$commit"
-# CI has a copy of shared/ beside the clone; so does this chroot, when this checkout has one.
-[[ -d "$here/../shared" ]] && cp -r "$here/../shared" "$root/work/shared"
 
 status=0
 declare -A took result
@@ -109,3 +110,4 @@ done
 echo "   the last lines of the run:"
 grep -E 'tests passed|tests failed|Total Test time|passed, .* failed' "$log" | tail -n 4 | sed 's/^/     /'
 exit $status
+}
