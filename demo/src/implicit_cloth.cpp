@@ -62,7 +62,7 @@ void ImplicitCloth::set_params(const ImplicitParams& params) {
     reset();
   } else {
     const Eigen::VectorXd q = kernels_->q(), v = kernels_->v();
-    build(&q, &v);
+    guarded([&] { build(cloth_scene(asked_), &q, &v); });
   }
 }
 
@@ -80,27 +80,24 @@ void ImplicitCloth::reset() {
   steps_ = 0;
   grabbed_ = -1;
   guarded([&] {
-    const wb::Mesh mesh = cloth_scene(asked_).mesh;  // the drawing's lines: structural springs
+    const wb::Scene scene = cloth_scene(asked_);
+    const wb::Mesh& mesh = scene.mesh;  // the drawing's lines: the structural springs
     springs_.clear();
     for (Eigen::Index j = 0; j < mesh.springs(); ++j)
       if (mesh.k[j] == asked_.k) springs_.insert(springs_.end(), {mesh.E(j, 0), mesh.E(j, 1)});
-    const Eigen::VectorXi pinned = wb::top_corners(asked_.n, asked_.n);
-    pins_.assign(pinned.data(), pinned.data() + pinned.size());
+    pins_.assign(scene.pinned.data(), scene.pinned.data() + scene.pinned.size());
+    build(scene, nullptr, nullptr);
   });
-  build(nullptr, nullptr);
 }
 
-// The kernels on the scene of the sliders, from the state (q, v), or at rest.
-void ImplicitCloth::build(const Eigen::VectorXd* q, const Eigen::VectorXd* v) {
-  guarded([&] {
-    kernels_.reset();  // no kernels (and q() empty) if the new ones cannot be made
-    std::unique_ptr<ClothKernels> next = make_kernels(kind_, cloth_scene(asked_));
-    if (q && v) next->set_state(*q, *v);
-    kernels_ = std::move(next);
-    energy_limit_ = kEnergyBound * (asked_.mass * kGravity.norm() * kSide +
-                                    asked_.k * kViewSize * kViewSize);
-    pull();
-  });
+// The kernels on `scene`, from the state (q, v), or at rest (may throw: call it guarded).
+void ImplicitCloth::build(const wb::Scene& scene, const Eigen::VectorXd* q, const Eigen::VectorXd* v) {
+  kernels_.reset();  // no kernels (and q() empty) if the new ones cannot be made
+  std::unique_ptr<ClothKernels> next = make_kernels(kind_, scene);
+  if (q && v) next->set_state(*q, *v);
+  kernels_ = std::move(next);
+  energy_limit_ = kEnergyBound * (asked_.mass * kGravity.norm() * kSide + asked_.k * kViewSize * kViewSize);
+  pull();
 }
 
 std::string ImplicitCloth::kernels() const {

@@ -98,7 +98,7 @@ class ImplicitCloth {
   void corrupt(bool nan);
 
  private:
-  void build(const Eigen::VectorXd* q, const Eigen::VectorXd* v);
+  void build(const wb::Scene& scene, const Eigen::VectorXd* q, const Eigen::VectorXd* v);
   void watch();
   void pull();
   template <class F>
