@@ -42,22 +42,26 @@ void validate_mesh(const Mesh& mesh) {
   require_size("rest lengths l0", mesh.l0.size(), s);
   require_size("stiffnesses k", mesh.k.size(), s);
   require_size("masses m", mesh.m.size(), n);
+  // Each check names its spring only when it fails: a 64 x 64 cloth has 16,000 springs, and
+  // five names a spring made it take as long as building the fast engine's whole system.
+  const auto non_negative = [](double x) { return std::isfinite(x) && x >= 0; };
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0; };
   std::set<std::pair<int, int>> seen;
   for (Eigen::Index j = 0; j < s; ++j) {
     const int a = mesh.E(j, 0), b = mesh.E(j, 1);
-    const std::string name = spring_name(j, a, b);
-    require_index((name + ": vertex a").c_str(), a, n);
-    require_index((name + ": vertex b").c_str(), b, n);
-    if (a == b) invalid(name + " joins a vertex to itself");
-    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) invalid(name + " is listed twice");
+    const auto name = [&] { return spring_name(j, a, b); };
+    if (a < 0 || a >= n) require_index((name() + ": vertex a").c_str(), a, n);
+    if (b < 0 || b >= n) require_index((name() + ": vertex b").c_str(), b, n);
+    if (a == b) invalid(name() + " joins a vertex to itself");
+    if (!seen.insert({std::min(a, b), std::max(a, b)}).second) invalid(name() + " is listed twice");
     if ((mesh.X.row(a) - mesh.X.row(b)).norm() == 0)
-      invalid(name + " has zero length: vertices " + std::to_string(a) + " and " +
+      invalid(name() + " has zero length: vertices " + std::to_string(a) + " and " +
               std::to_string(b) + " coincide at " + point(mesh.X, a));
-    require_non_negative((name + ": rest length l0").c_str(), mesh.l0[j]);
-    require_positive((name + ": stiffness k").c_str(), mesh.k[j]);
+    if (!non_negative(mesh.l0[j])) require_non_negative((name() + ": rest length l0").c_str(), mesh.l0[j]);
+    if (!positive(mesh.k[j])) require_positive((name() + ": stiffness k").c_str(), mesh.k[j]);
   }
   for (Eigen::Index i = 0; i < n; ++i)
-    require_positive(("vertex " + std::to_string(i) + ": mass m").c_str(), mesh.m[i]);
+    if (!positive(mesh.m[i])) require_positive(("vertex " + std::to_string(i) + ": mass m").c_str(), mesh.m[i]);
 }
 
 Eigen::VectorXd flatten(const Eigen::MatrixXd& X) {
