@@ -213,8 +213,11 @@ const workbook = {
   release() { this.sim.release(); },
   reset() { this.sim.reset(); this.accumulated = 0; this.last = null; this.check(); },
   // Simulated time follows the wall clock while the steps keep up; when they cannot, the
-  // cloth runs as fast as it can (slow motion) within a budget of 25 ms a frame, so the page
-  // stays responsive and no backlog piles up.
+  // cloth runs as fast as it can (slow motion) within a budget of 40 ms a frame, so the page
+  // stays responsive, and a backlog past a few steps is dropped rather than piled up. (A
+  // 64 x 64 cloth's steps of ~12 ms and a frame's drawing need about 35 ms a frame to keep
+  // real time on a loaded machine: a 25 ms budget, and dropping every backlog of one step,
+  // made it lose a third of the time there.)
   frame(now) {
     const dt = this.sim.params().dt;
     const elapsed = this.last === null ? 1 / 60 : Math.min((now - this.last) / 1000, 1 / 20);
@@ -222,12 +225,12 @@ const workbook = {
     this.accumulated += elapsed;
     const start = performance.now();
     let steps = 0;
-    while (this.accumulated >= dt && performance.now() - start < 25) {
+    while (this.accumulated >= dt && performance.now() - start < 40) {
       if (!this.sim.step()) break;
       this.accumulated -= dt;
       ++steps;
     }
-    if (this.accumulated > dt) this.accumulated = 0;  // fell behind: drop the backlog
+    if (this.accumulated > 3 * dt) this.accumulated = 0;  // fell behind: drop the backlog
     const ms = performance.now() - start;
     if (!this.check()) return;
     const w = this.window;
