@@ -111,8 +111,16 @@ fi
 # force kernel: emscripten's emulation lacks headers that Eigen 3.4 then includes.)
 SIMD=()
 [[ ${DEMO_SIMD:-0} == 1 ]] && SIMD=(-msimd128)
-CXXFLAGS=(-std=c++17 -O2 "${SIMD[@]}" "${CHECKS[@]}" -fexceptions -Wall -Wno-unused-parameter "${DEFINES[@]}" "${INCLUDES[@]}")
-LDFLAGS=(-O2 "${SIMD[@]}" -fexceptions --bind -sMODULARIZE=1 -sEXPORT_NAME=createClothModule
+# C++ exceptions (the chapters' NotImplemented, Eigen's checks in the student's build and
+# wb::Diverged reach the page through them): WebAssembly's own (-fwasm-exceptions: Chrome 95,
+# Firefox 100, Safari 15.2 and node 17 on). Emscripten's JavaScript-based ones (DEMO_EH=js) route every
+# call that may unwind through a JavaScript trampoline: measured at 64^2, rebuilding the cloth
+# at a slider change took 62-104 ms with them and 6-7 ms without, and a textbook step 1.2-1.4x
+# as long (the fast engine's loops were the same).
+EH=(-fwasm-exceptions)
+[[ ${DEMO_EH:-wasm} == js ]] && EH=(-fexceptions)
+CXXFLAGS=(-std=c++17 -O2 "${SIMD[@]}" "${CHECKS[@]}" "${EH[@]}" -Wall -Wno-unused-parameter "${DEFINES[@]}" "${INCLUDES[@]}")
+LDFLAGS=(-O2 "${SIMD[@]}" "${EH[@]}" --bind -sMODULARIZE=1 -sEXPORT_NAME=createClothModule
          -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sFILESYSTEM=0)
 
 # ---------------------------------------------------------------- compile (incremental)
@@ -175,7 +183,7 @@ if [[ $BENCH == 1 ]]; then
     echo "  emcc -> bench/demo_step.js (node)"
     # NODERAWFS: the program writes its CSV into the real folder given by --out; SINGLE_FILE:
     # the wasm inside the .js (this emscripten would fetch() a path, which node 18+ refuses)
-    emcc -O2 "${SIMD[@]}" -fexceptions -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 \
+    emcc -O2 "${SIMD[@]}" "${EH[@]}" -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 \
       "${OBJECTS[@]}" -o "$OUT/bench/demo_step.js"
   fi
   echo "demo step benchmark built: node $OUT/bench/demo_step.js --out DIR"
