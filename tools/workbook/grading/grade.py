@@ -2,7 +2,6 @@
 test in its own sandboxed process, and turn the outcomes into Gradescope's results.json."""
 import json
 import os
-import re
 import time
 import traceback
 from concurrent.futures import ThreadPoolExecutor
@@ -11,6 +10,7 @@ from pathlib import Path
 
 from .. import diagnosis, observations, runner
 from ..common import ROOT
+from ..points import ChapterPoints
 from . import checks, sandbox, submission
 
 DEFAULT_TIMEOUT = 30      # seconds per test; the tests are written to take a few in Release
@@ -28,35 +28,13 @@ class Options:
 
 
 @dataclass
-class ChapterGrade:
+class ChapterGrade(ChapterPoints):
     chapter: object
     status: str                 # graded | compile_error | rejected | not_attempted | no_tests
     tests: list = field(default_factory=list)       # runner.TestCase (from the reference)
     outcomes: list = field(default_factory=list)    # runner.Outcome
     log: str = ""
     submitted: list = field(default_factory=list)   # exercise files taken
-
-    def is_bonus(self, test):
-        """A test of an optional exercise: its points are extra credit, above the maximum."""
-        return any(e.optional and e.name == test.exercise for e in self.chapter.exercises)
-
-    @property
-    def max_points(self):
-        """The chapter's maximum: the points of its required exercises."""
-        return sum(t.points for t in self.tests if not self.is_bonus(t))
-
-    @property
-    def bonus_max_points(self):
-        return sum(t.points for t in self.tests if self.is_bonus(t))
-
-    @property
-    def points(self):
-        """Every passed test's points, bonus included (so at most max + bonus_max)."""
-        return sum(o.test.points for o in self.outcomes if o.passed)
-
-    @property
-    def bonus_points(self):
-        return sum(o.test.points for o in self.outcomes if o.passed and self.is_bonus(o.test))
 
 
 @dataclass
@@ -78,22 +56,6 @@ class Grade:
 
 
 # ---------------------------------------------------------------- points without a build
-
-WB_TEST = re.compile(r'\bWB_TEST\s*\(\s*(\w+)\s*,\s*(\w+)\s*,\s*(\d+)\s*,\s*"([^"]*)"\s*\)')
-
-
-def tests_from_source(chapter):
-    """The graded tests of a chapter read from its test sources (used only for the points of a
-    chapter that was not built: nothing of it was submitted)."""
-    found = []
-    for folder, hidden in ((ROOT / "tests" / chapter.name, False),
-                           (ROOT / "tests" / "hidden" / chapter.name, True)):
-        for path in sorted(folder.glob("*.cpp")):
-            text = re.sub(r"//[^\n]*|/\*.*?\*/", "", path.read_text(), flags=re.S)
-            for m in WB_TEST.finditer(text):
-                found.append(runner.TestCase(f"{m[1]}.{m[2]}", int(m[3]), m[4], hidden))
-    return found
-
 
 # ---------------------------------------------------------------- building
 
@@ -153,7 +115,7 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
             taken = [e.file for e in ch.exercises if (ch.name, e.file) in sub_files]
             tests = manifests.get(ch.name)
             if tests is None:
-                tests = tests_from_source(ch)
+                tests = runner.tests_from_source(ch)
             g = ChapterGrade(ch, "graded", tests=tests, submitted=taken)
             grades[ch.name] = g
             if not tests:
