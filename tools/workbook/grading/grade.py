@@ -55,8 +55,6 @@ class Grade:
         return sum(c.max_points for c in self.chapters)
 
 
-# ---------------------------------------------------------------- points without a build
-
 # ---------------------------------------------------------------- building
 
 def attempted(chapter, files):

@@ -250,7 +250,8 @@ def _probe_bwrap():
     try:
         proc = subprocess.run(bwrap_argv(["/bin/true"]), stdin=subprocess.DEVNULL,
                               capture_output=True, text=True, errors="replace", timeout=60,
-                              preexec_fn=limits(0, 30, FILE_LIMIT, 64, user.uid if user else None, 256))
+                              preexec_fn=limits(seconds=30, file_bytes=FILE_LIMIT, processes=64,
+                                                uid=user.uid if user else None, files=256))
     except (OSError, subprocess.TimeoutExpired) as e:
         return f"bwrap did not run ({e})"
     finally:
@@ -430,8 +431,8 @@ class TestBox:
                 proc = subprocess.Popen(
                     argv, cwd=work, env=env, stdin=subprocess.DEVNULL, stdout=out_fd,
                     stderr=out_fd, close_fds=True, pass_fds=tuple(pass_fds),
-                    preexec_fn=limits(memory_mb, timeout, FILE_LIMIT, 64,
-                                      user.uid if user else None, 256))
+                    preexec_fn=limits(memory_mb, timeout, FILE_LIMIT, processes=64,
+                                      uid=user.uid if user else None, files=256))
             finally:
                 os.close(out_fd)
             timed_out = not _wait_for(proc, timeout)
@@ -508,7 +509,8 @@ def compile_main(argv):
             args = bwrap_argv(args, ro=config["sources"], rw=[tmp], chdir=tmp)
         try:
             code = subprocess.run(args, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
-                                  preexec_fn=limits(4096, 300, 256 << 20, 64, uid, 256),
+                                  preexec_fn=limits(4096, 300, 256 << 20, processes=64, uid=uid,
+                                                    files=256),
                                   timeout=300).returncode
         except subprocess.TimeoutExpired:
             print(f"error: compiling {source} took more than 300 s", file=sys.stderr)

@@ -177,7 +177,7 @@ class Slot:
         self.src, self.build, self.cc = self.path / "src", self.path / "build", self.path / "cc"
         self.jobs = jobs
         self.skeleton = {}
-        self._digests = {}   # reference program -> ((path, mtime), sha256 prefix)
+        self._digests = {}   # reference program -> (its mtime, its sha256 prefix)
 
     @contextlib.contextmanager
     def locked(self):
@@ -290,9 +290,9 @@ class Slot:
         """slot/trusted/NN_name-HASH.SUFFIX, HASH that of the reference program: what was made
         from one reference build is never read for another."""
         program = self.reference_program(chapter)
-        key = (program, program.stat().st_mtime_ns)
-        if self._digests.get(program, (None,))[0] != key:
-            self._digests[program] = (key, hashlib.sha256(program.read_bytes()).hexdigest()[:20])
+        mtime = program.stat().st_mtime_ns
+        if self._digests.get(program, (None,))[0] != mtime:
+            self._digests[program] = (mtime, hashlib.sha256(program.read_bytes()).hexdigest()[:20])
         return self.path / "trusted" / f"{chapter.name}-{self._digests[program][1]}.{suffix}"
 
     def manifest(self, chapter):
