@@ -13,12 +13,14 @@ if(NOT IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions)
 endif()
 
 add_subdirectory(${CMAKE_SOURCE_DIR}/sim ${CMAKE_BINARY_DIR}/sim)
+wb_all_libraries(reference wb_bench_chapter_libs)  # what the benchmarks compare the engine with
 
 # The benchmark programs share a small harness (timing rounds, CSV, Markdown).
 # GSL's odeiv2 behind plain function pointers; Boost.Odeint is header-only.
 add_library(wb_bench_harness STATIC harness.cpp gsl_runner.cpp)
 target_include_directories(wb_bench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wb_bench_harness PUBLIC wb_sim GSL::gsl Boost::headers PRIVATE wb_warnings)
+target_link_libraries(wb_bench_harness PUBLIC wb_sim ${wb_bench_chapter_libs} GSL::gsl Boost::headers
+                      PRIVATE wb_warnings)
 
 set(WB_BENCH_PROGRAMS work_precision rk4_step linear_scenes cloth_scaling skips stability)
 foreach(b ${WB_BENCH_PROGRAMS})

@@ -113,7 +113,7 @@ struct Variant {
 
 std::unique_ptr<sim::Simulator> make_sim(const Scene& scene, sim::Solver solver,
                                          sim::PreconditionedCG::Preconditioner pre) {
-  sim::SceneDesc d(scene, sim::Integrator::linearly_implicit);
+  sim::Setup d(scene);
   d.solver = solver;
   d.preconditioner = pre;
   d.cg_tolerance = 1e-8;
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
                            vp->q_end = vp->baseline->q;
                          } else {
                            sim::Simulator& S = *vp->sim;
-                           S.set_state(wb::flatten(S.scene().X), Eigen::VectorXd::Zero(S.q().size()));
+                           S.set_state(wb::flatten(S.scene().mesh.X), Eigen::VectorXd::Zero(S.q().size()));
                            S.reset_times();
                            S.run(steps);
                            vp->per_round.push_back(S.times());

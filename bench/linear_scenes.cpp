@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     std::string scene, generic, fast;
     std::function<void(double&, double&)> run_generic, run_fast;
   };
-  const auto map_of = [&](sim::Integrator I) { return sim::step_matrix(I, sim::Oscillator{w * w, 0}, h); };
+  const auto map_of = [&](wb::Integrator I) { return sim::step_matrix(I, sim::Oscillator{w * w, 0}, h); };
   const auto integrate = [&](wb::Step step, const char* name) {
     return [=](double& q, double& v) {
       const wb::State s = wb::integrate({name, step, 4}, d, wb::to_state(y0), h, N);
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
        integrate(wb::rk4_step, "RK4"),
        [&](double& q, double& v) {
          q = y0.q, v = y0.v;
-         sim::apply_step_map(map_of(sim::Integrator::rk4), q, v, N);
+         sim::apply_step_map(map_of(wb::Integrator::rk4), q, v, N);
        }},
       {"1D spring, RK4", "sim RK4 scalar loop", "RK4 step matrix",
        [&](double& q, double& v) {
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
        },
        [&](double& q, double& v) {
          q = y0.q, v = y0.v;
-         sim::apply_step_map(map_of(sim::Integrator::rk4), q, v, N);
+         sim::apply_step_map(map_of(wb::Integrator::rk4), q, v, N);
        }},
       {"1D spring, backward Euler", "ch3 backward_euler_1d every step", "BE step matrix",
        [&](double& q, double& v) {
@@ -89,13 +89,13 @@ int main(int argc, char** argv) {
        },
        [&](double& q, double& v) {
          q = y0.q, v = y0.v;
-         sim::apply_step_map(map_of(sim::Integrator::linearly_implicit), q, v, N);
+         sim::apply_step_map(map_of(wb::Integrator::linearly_implicit), q, v, N);
        }},
       {"1D spring, symplectic Euler", "ch3 symplectic_euler_step (wb::integrate)", "SE step matrix",
        integrate(wb::symplectic_euler_step, "symplectic Euler"),
        [&](double& q, double& v) {
          q = y0.q, v = y0.v;
-         sim::apply_step_map(map_of(sim::Integrator::symplectic_euler), q, v, N);
+         sim::apply_step_map(map_of(wb::Integrator::symplectic_euler), q, v, N);
        }},
   };
   std::cout << "1D spring: " << N << " steps per run, " << reps << " runs per sample ..." << std::endl;
@@ -121,9 +121,9 @@ int main(int argc, char** argv) {
     wb::Mesh mesh = hanging.mesh;
     mesh.l0.setZero();
     const Eigen::VectorXi& pins = hanging.pinned;
-    sim::SceneDesc scene(mesh, pins, gravity, 1.0 / 60, sim::Integrator::linearly_implicit);
+    sim::Setup scene(mesh, pins, gravity, 1.0 / 60, wb::Integrator::linearly_implicit);
     sim::Simulator once(scene);
-    sim::SceneDesc every_step = scene;
+    sim::Setup every_step = scene;
     every_step.skips.constant_matrix = false;
     sim::Simulator generic(every_step);
     const Eigen::VectorXd q0 = wb::flatten(mesh.X), v0 = Eigen::VectorXd::Zero(q0.size());

@@ -38,20 +38,20 @@ struct SpringProblem {
 /// the pinned coordinates.
 class MeshProblem {
  public:
-  explicit MeshProblem(const sim::SceneDesc& scene) : scene_(scene) {
+  explicit MeshProblem(const sim::Setup& scene) : scene_(scene), springs_(scene.mesh) {
     sim::CoordinateMasses per(scene);
     n3_ = per.m.size();
     m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   }
   std::size_t dim() const { return static_cast<std::size_t>(2 * n3_); }
-  const sim::SceneDesc& scene() const { return scene_; }
+  const sim::Setup& scene() const { return scene_; }
 
   void deriv(const double* y, double* dydt) const {
     const double* q = y;
     const double* v = y + n3_;
     double* a = dydt + n3_;
     for (Eigen::Index i = 0; i < n3_; ++i) dydt[i] = v[i], a[i] = 0;
-    sim::add_spring_forces(scene_.springs, q, a);
+    sim::add_spring_forces(springs_, q, a);
     for (Eigen::Index i = 0; i < n3_; ++i) a[i] = w3_[i] * a[i] + g3_[i];
   }
   /// dF/dy = [0 I; M^-1 K 0], row-major (dim x dim, dense: what GSL's msbdf/bsimp and odeint's
@@ -61,7 +61,7 @@ class MeshProblem {
     const auto N = static_cast<std::size_t>(n3_);
     std::fill(J, J + d * d, 0.0);
     for (std::size_t i = 0; i < N; ++i) J[i * d + N + i] = 1;
-    const sim::SpringSet& s = scene_.springs;
+    const sim::SpringSet& s = springs_;
     for (int j = 0; j < s.size(); ++j) {
       double fa[3], H[6];
       sim::spring_force_and_hessian(s, j, y, sim::Hessian::exact, fa, H);
@@ -81,7 +81,7 @@ class MeshProblem {
   }
   double energy(const double* y) const {
     const Eigen::Map<const Eigen::VectorXd> q(y, n3_), v(y + n3_, n3_);
-    return sim::energy(scene_, q, v).total();
+    return sim::energy(scene_, springs_, q, v).total();
   }
   double kinetic(const double* y) const {
     const Eigen::Map<const Eigen::VectorXd> v(y + n3_, n3_);
@@ -90,7 +90,8 @@ class MeshProblem {
 
  private:
   static constexpr int sym(int r, int c) { return sim::sym6(r, c); }
-  sim::SceneDesc scene_;
+  sim::Setup scene_;
+  sim::SpringSet springs_;
   Eigen::Index n3_ = 0;
   Eigen::VectorXd w3_, g3_, m3_;
 };

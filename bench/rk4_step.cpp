@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
   // --- the chain: 20 particles, gravity, one end pinned, h = 1e-3
   {
     const wb::Mesh mesh = wp_chain();
-    const sim::SceneDesc scene(mesh, wp_chain_pins(), gravity, 1e-3, sim::Integrator::rk4);
+    const sim::Setup scene(mesh, wp_chain_pins(), gravity, 1e-3, wb::Integrator::rk4);
+    const sim::SpringSet springs(scene.mesh);  // the force kernel's arrays
     const MeshProblem p(scene);
     const long N = opt.quick ? 500 : 4000;
     const double h = 1e-3;
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
     Eigen::VectorXd ch(2 * n), fast(2 * n), general(2 * n), od(2 * n), gs(2 * n);
     const wb::Dynamics d = chapter_mesh_dynamics(mesh, wp_chain_pins(), gravity);
     sim::Simulator S(scene);
-    sim::SceneDesc general_scene = scene;
+    sim::Setup general_scene = scene;
     general_scene.skips.zero_damping = false;  // the general RK4 with velocity stages
     sim::Simulator G(general_scene);
     GslRunner gsl(ode_functions(p), GslMethod::rk4, h * static_cast<double>(N), static_cast<double>(N));
@@ -172,7 +173,7 @@ int main(int argc, char** argv) {
                        for (int r = 0; r < reps; ++r) {
                          f_force.setZero();
                          for (long k = 0; k < force_calls; ++k)
-                           sim::add_spring_forces(scene.springs, q_mid.data(), f_force.data());
+                           sim::add_spring_forces(springs, q_mid.data(), f_force.data());
                        }
                      }, static_cast<double>(force_calls * reps), {}});
     std::cout << "chain: " << N << " steps per run ..." << std::endl;
@@ -189,7 +190,7 @@ int main(int argc, char** argv) {
       GslRunner(ode_functions(p), GslMethod::rk4, h * static_cast<double>(C), static_cast<double>(C)).run(y0, gs);
     }
     add_rows("chain", cases, {&ch, &fast, &general, &od, &gs}, 3, 4, N, chain_agreement, chain_gsl_difference);
-    chain_springs = scene.springs.size();
+    chain_springs = springs.size();
     t_force = cases[5].min(), t_chain_wb = cases[1].min(), t_chain_od = cases[3].min(), t_chain_gsl = cases[4].min();
     gsl_evaluations_chain = static_cast<double>(gsl.evaluations()) / static_cast<double>(N);  // its last run's
     sink = fast[0] + ch[0] + general[0] + gs[0] + f_force[3];

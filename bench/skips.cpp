@@ -11,7 +11,7 @@ namespace {
 
 struct Skip {
   std::string name, scene;
-  sim::SceneDesc desc;
+  sim::Setup desc;
   void (*off)(sim::Skips&);
   long steps;
 };
@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
   const double explicit_dt = 2e-4;  // below the explicit methods' bound 2 / omega_max ~ 7e-4
   const long explicit_steps = opt.quick ? 50 : 400, implicit_steps = opt.quick ? 4 : 20;
   const auto desc = [&](const wb::Mesh& m, const Eigen::VectorXi& p, const Eigen::Vector3d& g, double dt,
-                        sim::Integrator I, sim::Solver solver = sim::Solver::ldlt) {
-    sim::SceneDesc d(m, p, g, dt, I);
+                        wb::Integrator I, sim::Solver solver = sim::Solver::ldlt) {
+    sim::Setup d(m, p, g, dt, I);
     d.solver = solver;
     // the implicit scenes: each spring's Hessian projected to its positive part, so that
     // M - dt^2 K stays positive definite when the falling cloth compresses springs (CG needs it)
@@ -49,38 +49,38 @@ int main(int argc, char** argv) {
   linear_cloth.l0.setZero();
   std::vector<Skip> skips = {
       {"no stiffness assembly (explicit integrator)", "cloth " + grid + ", pinned, symplectic Euler",
-       desc(cloth, pins, gravity, explicit_dt, sim::Integrator::symplectic_euler),
+       desc(cloth, pins, gravity, explicit_dt, wb::Integrator::symplectic_euler),
        [](sim::Skips& s) { s.stiffness = false; }, explicit_steps},
       {"no stiffness assembly (explicit integrator)", "cloth " + grid + ", pinned, RK4",
-       desc(cloth, pins, gravity, explicit_dt, sim::Integrator::rk4),
+       desc(cloth, pins, gravity, explicit_dt, wb::Integrator::rk4),
        [](sim::Skips& s) { s.stiffness = false; }, explicit_steps},
       {"no reduction (nothing pinned)", "cloth " + grid + ", no pins, implicit, CG",
-       desc(cloth, none, gravity, 1.0 / 60, sim::Integrator::linearly_implicit, sim::Solver::cg),
+       desc(cloth, none, gravity, 1.0 / 60, wb::Integrator::linearly_implicit, sim::Solver::cg),
        [](sim::Skips& s) { s.reduction = false; }, implicit_steps},
       {"no damping term, no velocity stages (alpha = 0)", "cloth " + grid + ", pinned, RK4",
-       desc(cloth, pins, gravity, explicit_dt, sim::Integrator::rk4),
+       desc(cloth, pins, gravity, explicit_dt, wb::Integrator::rk4),
        [](sim::Skips& s) { s.zero_damping = false; }, explicit_steps},
       {"no damping term, no velocity stages (alpha = 0)", "cloth " + grid + ", pinned, Heun",
-       desc(cloth, pins, gravity, explicit_dt / 4, sim::Integrator::heun),
+       desc(cloth, pins, gravity, explicit_dt / 4, wb::Integrator::heun),
        [](sim::Skips& s) { s.zero_damping = false; }, explicit_steps},
       {"no gravity term (g = 0)", "cloth " + grid + ", pinned, g = 0, symplectic Euler",
-       desc(cloth, pins, zero, explicit_dt, sim::Integrator::symplectic_euler),
+       desc(cloth, pins, zero, explicit_dt, wb::Integrator::symplectic_euler),
        [](sim::Skips& s) { s.zero_gravity = false; }, explicit_steps},
       {"pattern and symbolic analysis once", "cloth " + grid + ", pinned, implicit, LDLT",
-       desc(cloth, pins, gravity, 1.0 / 60, sim::Integrator::linearly_implicit, sim::Solver::ldlt),
+       desc(cloth, pins, gravity, 1.0 / 60, wb::Integrator::linearly_implicit, sim::Solver::ldlt),
        [](sim::Skips& s) { s.pattern = false; }, implicit_steps},
       {"pattern once", "cloth " + grid + ", pinned, implicit, CG",
-       desc(cloth, pins, gravity, 1.0 / 60, sim::Integrator::linearly_implicit, sim::Solver::cg),
+       desc(cloth, pins, gravity, 1.0 / 60, wb::Integrator::linearly_implicit, sim::Solver::cg),
        [](sim::Skips& s) { s.pattern = false; }, implicit_steps},
       {"constant matrix factorised once (linear scene)", "linear cloth " + grid + " (l0 = 0), pinned, LDLT",
-       desc(linear_cloth, pins, gravity, 1.0 / 60, sim::Integrator::linearly_implicit, sim::Solver::ldlt),
+       desc(linear_cloth, pins, gravity, 1.0 / 60, wb::Integrator::linearly_implicit, sim::Solver::ldlt),
        [](sim::Skips& s) { s.constant_matrix = false; }, implicit_steps},
   };
   // A saving of a few percent needs many short samples: three times the rounds (the minimum of
   // many short samples is what a burst of load on the shared machine cannot spoil).
   const int rounds = opt.quick ? opt.rounds : 3 * opt.rounds;
   for (const Skip& s : skips) {
-    sim::SceneDesc off = s.desc;
+    sim::Setup off = s.desc;
     s.off(off.skips);
     sim::Simulator on_sim(s.desc), off_sim(off);
     const Eigen::VectorXd q0 = on_sim.q(), v0 = Eigen::VectorXd::Zero(q0.size());

@@ -17,6 +17,7 @@
 #include "spring_1d.h"
 #include "wb/sim/oscillator.h"
 #include "wb/sim/stability.h"
+#include "wb/step_check.h"
 
 #include <cmath>
 #include <iostream>
@@ -87,18 +88,18 @@ int main(int argc, char** argv) {
                                              : std::vector<double>{1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
     const int steps = opt.quick ? 1000 : 3000;
     std::string unstable_note;
-    for (sim::Integrator I : {sim::Integrator::symplectic_euler, sim::Integrator::rk4,
-                              sim::Integrator::forward_euler, sim::Integrator::heun,
-                              sim::Integrator::linearly_implicit}) {
+    for (wb::Integrator I : {wb::Integrator::symplectic_euler, wb::Integrator::rk4,
+                              wb::Integrator::forward_euler, wb::Integrator::heun,
+                              wb::Integrator::linearly_implicit}) {
       for (double k : ks) {
-        sim::SceneDesc d(wb::chain(12, 0.1, k, 0.02), Eigen::VectorXi::Constant(1, 0),
+        sim::Setup d(wb::chain(12, 0.1, k, 0.02), Eigen::VectorXi::Constant(1, 0),
                          Eigen::Vector3d::Zero(), 1e-3, I);
         const sim::Simulator probe(d);
         const double omega = probe.max_frequency();
         Eigen::VectorXd q0 = probe.q();
         for (Eigen::Index i = 3; i < q0.size(); ++i) q0[i] += 1e-4 * std::sin(1.9 * static_cast<double>(i));
         const auto stable = [&](double dt) {
-          sim::SceneDesc e = d;
+          sim::Setup e = d;
           e.dt = dt;
           sim::Simulator s(e);
           s.set_state(q0, Eigen::VectorXd::Zero(q0.size()));
@@ -113,11 +114,11 @@ int main(int argc, char** argv) {
             return false;
           }
         };
-        if (I == sim::Integrator::forward_euler || I == sim::Integrator::heun) {
+        if (I == wb::Integrator::forward_euler || I == wb::Integrator::heun) {
           // theory: unstable at every dt; check that the energy grows at dt = 1e-3 ... 1 / omega
           bool all_grow = true;
           for (double f : {1e-3, 1e-2, 1e-1, 1.0}) {
-            sim::SceneDesc e = d;
+            sim::Setup e = d;
             e.dt = f / omega;
             sim::Simulator s(e);
             s.set_state(q0, Eigen::VectorXd::Zero(q0.size()));
@@ -134,7 +135,7 @@ int main(int argc, char** argv) {
                  all_grow ? "grows at dt = 1e-3 ... 1 / omega" : "DID NOT GROW", "-"});
           continue;
         }
-        if (I == sim::Integrator::linearly_implicit) {
+        if (I == wb::Integrator::linearly_implicit) {
           const bool ok = stable(1.0) && stable(0.1);
           csv << sim::name(I) << k << omega << std::numeric_limits<double>::infinity() << (ok ? 1.0 : 0.0)
               << std::nan("");
@@ -164,14 +165,14 @@ int main(int argc, char** argv) {
     const int steps = opt.quick ? 60 : 300;
     const std::vector<double> ks = opt.quick ? std::vector<double>{1e2, 1e5, 1e8}
                                              : std::vector<double>{1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
-    Csv csv(opt, "stability_stiff_cloth", {"k", "variant", "max_energy_above_start", "finite", "extra_newton"});
+    Csv csv(opt, "stability_stiff_cloth", {"k", "variant", "max_energy_above_start", "finite", "extra_newton", "stopped_before_step"});
     Table t({"k", "exact Hessian", "projected", "projected + energy safeguard", "extra Newton its"});
     for (double k : ks) {
       std::vector<std::string> row{num(k, 1)};
       long newton = 0;
       for (int variant = 0; variant < 3; ++variant) {
-        sim::SceneDesc d(wb::grid_cloth(N, N, 1.0, 1.0, {k, k / 10, 0.0}, 1.0), wb::top_corners(N, N),
-                         gravity, 1.0 / 30, sim::Integrator::linearly_implicit);
+        sim::Setup d(wb::grid_cloth(N, N, 1.0, 1.0, {k, k / 10, 0.0}, 1.0), wb::top_corners(N, N),
+                         gravity, 1.0 / 30, wb::Integrator::linearly_implicit);
         d.hessian = variant == 0 ? sim::Hessian::exact : sim::Hessian::projected;
         d.max_newton_iterations = variant == 2 ? 20 : 1;
         d.energy_growth = 1e300;  // measure, do not stop
@@ -179,21 +180,28 @@ int main(int argc, char** argv) {
         const double E0 = s.energy().total();
         double worst = -1e300;
         bool finite = true;
+        long stopped = 0;  // the step the engine refused (wb::IndefiniteStep), 0: none
         try {
           for (int n = 0; n < steps && finite; ++n) {
             s.step();
             finite = s.q().allFinite() && s.v().allFinite();
             worst = std::max(worst, s.energy().total() - E0);
           }
+        } catch (const wb::IndefiniteStep& e) {
+          stopped = e.step();
         } catch (const std::exception&) {
           finite = false;
         }
         if (variant == 2) newton = s.times().newton;
         csv << k << (variant == 0 ? "exact" : variant == 1 ? "projected" : "projected+safeguard") << worst
-            << (finite ? 1L : 0L) << s.times().newton;
+            << (finite ? 1L : 0L) << s.times().newton << stopped;
         csv.end_row();
-        row.push_back(!finite ? "NaN" : (worst <= 1e-9 ? "<= start (max " + num(worst, 2) + ")"
-                                                        : "+" + num(worst, 3) + " J above start"));
+        const std::string above = worst <= 1e-9 ? "<= start (max " + num(worst, 2) + ")"
+                                                : "+" + num(worst, 3) + " J above start";
+        row.push_back(!finite   ? "NaN"
+                      : stopped ? "indefinite: stopped before step " + std::to_string(stopped) +
+                                      (worst > -1e300 ? " (" + above + ")" : "")
+                                : above);
       }
       row.push_back(std::to_string(newton));
       t.add(row);
@@ -202,7 +210,9 @@ int main(int argc, char** argv) {
                 " (1 m, 1 kg, structural k, shear k / 10, top corners pinned, gravity, dt = 1/30 s, " +
                 std::to_string(steps) + " steps from rest, start energy 0): the largest total "
                 "energy (kinetic + springs + gravity) reached above the start's, for the "
-                "linearly-implicit step with chapter 5's exact Hessian, with the Hessian projected "
+                "linearly-implicit step with chapter 5's exact Hessian (the engine checks the signs "
+                "of LDL^T's pivots and stops before a step whose matrix is indefinite: the step "
+                "it names), with the Hessian projected "
                 "to its positive part (1 - l0/l clamped at 0), and projected with the energy "
                 "safeguard (a step that raised the energy is continued by Newton iterations of "
                 "backward Euler with a line search, at most 19). tests/sim runs the last one for "
@@ -214,9 +224,9 @@ int main(int argc, char** argv) {
   {
     const int N = opt.quick ? 16 : 32;
     Table t({"method", "diverged at step", "reported stable-dt bound", "dt", "report"});
-    for (sim::Integrator I : {sim::Integrator::forward_euler, sim::Integrator::symplectic_euler,
-                              sim::Integrator::heun, sim::Integrator::rk4}) {
-      sim::SceneDesc d(wb::grid_cloth(N, N, 1.0, 1.0, {1e4, 1e3, 0.0}, 1.0), wb::top_corners(N, N), gravity,
+    for (wb::Integrator I : {wb::Integrator::forward_euler, wb::Integrator::symplectic_euler,
+                              wb::Integrator::heun, wb::Integrator::rk4}) {
+      sim::Setup d(wb::grid_cloth(N, N, 1.0, 1.0, {1e4, 1e3, 0.0}, 1.0), wb::top_corners(N, N), gravity,
                        1.0 / 30, I);
       sim::Simulator s(d);
       try {

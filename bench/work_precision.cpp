@@ -110,9 +110,9 @@ Runner chapter7_runner(const Mesh& mesh, const Eigen::VectorXi& pinned, const Ei
   };
 }
 
-Runner sim_runner(const sim::SceneDesc& scene, sim::Integrator integrator, const Eigen::VectorXd& y0,
+Runner sim_runner(const sim::Setup& scene, wb::Integrator integrator, const Eigen::VectorXd& y0,
                   double T, long N) {
-  sim::SceneDesc d = scene;
+  sim::Setup d = scene;
   d.integrator = integrator;
   d.dt = T / static_cast<double>(N);
   const auto S = std::make_shared<sim::Simulator>(d);
@@ -130,7 +130,7 @@ Runner sim_runner(const sim::SceneDesc& scene, sim::Integrator integrator, const
   };
 }
 
-Runner adaptive_runner(const sim::SceneDesc& scene, const sim::EmbeddedPair& pair,
+Runner adaptive_runner(const sim::Setup& scene, const sim::EmbeddedPair& pair,
                        const Eigen::VectorXd& y0, double T, double tol) {
   const auto A = std::make_shared<sim::AdaptiveNystrom>(scene, pair, tol);
   return [=](Eigen::VectorXd& y) {
@@ -192,14 +192,14 @@ std::vector<Method> spring_methods(const SpringProblem& p, const ProblemSetup& s
                      return true;
                    });
                  }});
-  const std::pair<const char*, sim::Integrator> maps[] = {
-      {"sim forward Euler (step map)", sim::Integrator::forward_euler},
-      {"sim symplectic Euler (step map)", sim::Integrator::symplectic_euler},
-      {"sim backward Euler (step map)", sim::Integrator::linearly_implicit},
-      {"sim Heun (step map)", sim::Integrator::heun},
-      {"sim RK4 (step map)", sim::Integrator::rk4}};
+  const std::pair<const char*, wb::Integrator> maps[] = {
+      {"sim forward Euler (step map)", wb::Integrator::forward_euler},
+      {"sim symplectic Euler (step map)", wb::Integrator::symplectic_euler},
+      {"sim backward Euler (step map)", wb::Integrator::linearly_implicit},
+      {"sim Heun (step map)", wb::Integrator::heun},
+      {"sim RK4 (step map)", wb::Integrator::rk4}};
   for (const auto& [name, integrator] : maps) {
-    const sim::Integrator I = integrator;
+    const wb::Integrator I = integrator;
     out.push_back({name, "workbook", true, [=](double Nd) {
                      const long N = std::lround(Nd);
                      return Runner([=](Eigen::VectorXd& y) {
@@ -230,15 +230,15 @@ std::vector<Method> mesh_methods(const Mesh& mesh, const Eigen::VectorXi& pins, 
   out.push_back({"ch7 linearly-implicit", "workbook", true, [=](double N) {
                    return chapter7_runner(mesh, pins, gravity, y0, T, std::lround(N));
                  }});
-  const sim::SceneDesc scene(mesh, pins, gravity, 0.01, sim::Integrator::rk4);
-  const std::pair<const char*, sim::Integrator> fast[] = {
-      {"sim forward Euler", sim::Integrator::forward_euler},
-      {"sim symplectic Euler", sim::Integrator::symplectic_euler},
-      {"sim Heun", sim::Integrator::heun},
-      {"sim RK4", sim::Integrator::rk4},
-      {"sim linearly-implicit", sim::Integrator::linearly_implicit}};
+  const sim::Setup scene(mesh, pins, gravity, 0.01, wb::Integrator::rk4);
+  const std::pair<const char*, wb::Integrator> fast[] = {
+      {"sim forward Euler", wb::Integrator::forward_euler},
+      {"sim symplectic Euler", wb::Integrator::symplectic_euler},
+      {"sim Heun", wb::Integrator::heun},
+      {"sim RK4", wb::Integrator::rk4},
+      {"sim linearly-implicit", wb::Integrator::linearly_implicit}};
   for (const auto& [name, integrator] : fast) {
-    const sim::Integrator I = integrator;
+    const wb::Integrator I = integrator;
     out.push_back({name, "workbook", true, [=](double N) {
                      return sim_runner(scene, I, y0, T, std::lround(N));
                    }});
@@ -496,7 +496,7 @@ int main(int argc, char** argv) {
   }
   const auto mesh_problem = [&](const std::string& key, const std::string& title, const wb::Mesh& mesh,
                                 const Eigen::VectorXi& pins, double T, long n0) {
-    const sim::SceneDesc scene(mesh, pins, gravity, 0.01, sim::Integrator::rk4);
+    const sim::Setup scene(mesh, pins, gravity, 0.01, wb::Integrator::rk4);
     const MeshProblem p(scene);
     const Eigen::VectorXd q0 = wb::flatten(mesh.X);
     Eigen::VectorXd y0(2 * q0.size());

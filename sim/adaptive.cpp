@@ -87,8 +87,8 @@ EmbeddedPair prince_dormand_87() {
   return P;
 }
 
-AdaptiveNystrom::AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, double tolerance)
-    : scene_(scene), pair_(std::move(pair)), tol_(tolerance) {
+AdaptiveNystrom::AdaptiveNystrom(const Scene& scene, EmbeddedPair pair, double tolerance)
+    : scene_(scene), springs_(scene.mesh), pair_(std::move(pair)), tol_(tolerance) {
   if (!(tolerance > 0)) throw std::invalid_argument("adaptive: the tolerance must be > 0");
   if (scene.damping != 0)
     throw std::invalid_argument("adaptive (" + pair_.name + "): the Runge-Kutta-Nystrom form needs a "
@@ -110,13 +110,13 @@ AdaptiveNystrom::AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, doub
   // FSAL: the last stage IS q+, so compute it with q+'s weights (bitwise the same point).
   if (pair_.fsal) A2t_.col(s - 1) = bA_;
 
-  CoordinateMasses per(scene);  // validates the scene
+  CoordinateMasses per{Setup(scene)};  // validates the scene
   w3_ = std::move(per.w), g3_ = std::move(per.g);
-  linear_ = scene.springs.linear();
-  const Eigen::Index n = scene.m.size();
+  linear_ = springs_.linear();
+  const Eigen::Index n = scene.mesh.vertices();
   a_.setZero(3 * n, s);
   qt_.setZero(3 * n), q_new_.setZero(3 * n), v_new_.setZero(3 * n), eq_.setZero(3 * n), ev_.setZero(3 * n);
-  const Eigen::VectorXd q0 = flatten(scene.X);
+  const Eigen::VectorXd q0 = flatten(scene.mesh.X);
   set_state(q0, Eigen::VectorXd::Zero(3 * n));
 }
 
@@ -137,9 +137,9 @@ void AdaptiveNystrom::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd&
 void AdaptiveNystrom::accel(const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> a) {
   a.setZero();
   if (linear_)
-    add_linear_spring_forces(scene_.springs, q.data(), a.data());
+    add_linear_spring_forces(springs_, q.data(), a.data());
   else
-    add_spring_forces(scene_.springs, q.data(), a.data());
+    add_spring_forces(springs_, q.data(), a.data());
   a = a.cwiseProduct(w3_) + g3_;
   ++stats_.evaluations;
 }

@@ -16,11 +16,11 @@ void Simulator::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen:
   else
     a.setZero();
   if (imp_) {  // Skips::stiffness off: assemble K too, as code that always builds f and K does
-    imp_->cgs.assemble(scene_.springs, scene_.hessian, scene_.dt * scene_.dt, q.data(), a.data());
+    imp_->cgs.assemble(springs_, scene_.hessian, scene_.dt * scene_.dt, q.data(), a.data());
   } else if (linear_) {
-    add_linear_spring_forces(scene_.springs, q.data(), a.data());
+    add_linear_spring_forces(springs_, q.data(), a.data());
   } else {
-    add_spring_forces(scene_.springs, q.data(), a.data());
+    add_spring_forces(springs_, q.data(), a.data());
   }
   add_anchor_forces(q, a);
   a = a.cwiseProduct(w3_);  // 0 at the pinned coordinates (anchored or not)

@@ -4,6 +4,8 @@
 #include "wb/sim/simulator.h"
 #include "implicit_systems.h"
 
+#include "wb/step_check.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,20 @@
 namespace wb::sim {
 
 using namespace detail;
+
+// ---------------------------------------------------------------------------------------------
+// The check of the step's matrix (wb/step_check.h, as chapter 7's driver does it)
+// ---------------------------------------------------------------------------------------------
+
+// LDL^T solves an indefinite system without complaint, and the step it gives gains energy
+// (with the exact Hessian, compressed springs make (1 + dt alpha) M - dt^2 K indefinite): the
+// signs of D, a pass over 3n numbers after the factorisation, say so before the step is taken.
+void Simulator::check_pivots(bool factorised, const Eigen::VectorXd& D) const {
+  const StepMatrixPivots pivots = step_matrix_pivots(D, factorised);
+  if (!pivots.positive_definite())
+    throw IndefiniteStep(steps_ + 1, scene_.dt, pivots,
+                         scene_.pinned.size() > 0 ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
+}
 
 // ---------------------------------------------------------------------------------------------
 // One linearly-implicit step
@@ -39,7 +55,7 @@ void Simulator::implicit_step() {
       // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
       // and are kept) built from the first step's matrix, as for a scene that names it, rather
       // than at the trial's seventh step. (f_ is zeroed below: the forces assembled here go.)
-      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+      s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
       s.cg.prepare(s.cgs.B);
       s.cg_other.prepare(s.cgs.B);
     }
@@ -66,13 +82,13 @@ void Simulator::implicit_step() {
     // block pattern rebuilt (sorting every row) before the values are written.
     if (solver == Solver::ldlt) {
       std::vector<Eigen::Triplet<double>> T;
-      T.reserve(static_cast<std::size_t>(36 * scene_.springs.size() + 3 * s.natural.u.slots()));
+      T.reserve(static_cast<std::size_t>(36 * springs_.size() + 3 * s.natural.u.slots()));
       for (int p = 0; p < s.natural.u.slots(); ++p)
         for (int c = 0; c < 3; ++c) T.emplace_back(3 * p + c, 3 * p + c, s.natural.mslot[static_cast<std::size_t>(p)]);
-      for (int j = 0; j < scene_.springs.size(); ++j) {
+      for (int j = 0; j < springs_.size(); ++j) {
         double fa[3], H[6];
-        spring_force_and_hessian(scene_.springs, j, q_.data(), scene_.hessian, fa, H);
-        const int a = scene_.springs.a[static_cast<std::size_t>(j)], b = scene_.springs.b[static_cast<std::size_t>(j)];
+        spring_force_and_hessian(springs_, j, q_.data(), scene_.hessian, fa, H);
+        const int a = springs_.a[static_cast<std::size_t>(j)], b = springs_.b[static_cast<std::size_t>(j)];
         for (int c = 0; c < 3; ++c) f_[3 * a + c] += fa[c], f_[3 * b + c] -= fa[c];
         const int ps[2] = {s.natural.u.slot_of_vertex[static_cast<std::size_t>(a)],
                            s.natural.u.slot_of_vertex[static_cast<std::size_t>(b)]};
@@ -90,8 +106,8 @@ void Simulator::implicit_step() {
       s.generic_A.resize(s.natural.u.size(), s.natural.u.size());
       s.generic_A.setFromTriplets(T.begin(), T.end());
     } else {
-      s.cgs.B = BlockCsr(scene_.springs, s.cgs.u);
-      s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+      s.cgs.B = BlockCsr(springs_, s.cgs.u);
+      s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
       add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
     }
     if (gravity_term_)
@@ -99,8 +115,7 @@ void Simulator::implicit_step() {
     phase(times_.assembly);
     if (solver == Solver::ldlt) {
       s.generic_ldlt.compute(s.generic_A);  // ordering + symbolic + numeric, every step
-      if (s.generic_ldlt.info() != Eigen::Success)
-        throw std::runtime_error("linearly-implicit step: M - dt^2 K could not be factorised");
+      check_pivots(s.generic_ldlt.info() == Eigen::Success, s.generic_ldlt.vectorD());
       phase(times_.factorisation);
       s.natural.gather(m3_, v_, f_, dt);
       s.natural.x = s.generic_ldlt.solve(s.natural.b);
@@ -125,12 +140,12 @@ void Simulator::implicit_step() {
   // 1. assembly: f and the values of A through the indices found once (or, for a linear
   //    scene, f only: A was factorised at construction).
   if (constant) {
-    add_linear_spring_forces(scene_.springs, q_.data(), f_.data());
+    add_linear_spring_forces(springs_, q_.data(), f_.data());
   } else if (solver == Solver::ldlt) {
-    s.ldl.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    s.ldl.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
     add_anchors(s.ldl.u, [&](int p, double c) { s.ldl.add_diagonal(p, c); });
   } else {
-    s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
     add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
   }
   if (gravity_term_)
@@ -141,9 +156,7 @@ void Simulator::implicit_step() {
     // 2. numeric factorisation only (the ordering and analysis were done once)
     if (!constant) {
       s.ldlt.refactorise(s.ldl.B.A);
-      if (s.ldlt.info() != Eigen::Success)
-        throw std::runtime_error("linearly-implicit step: M - dt^2 K could not be factorised "
-                                 "(a zero pivot)");
+      check_pivots(s.ldlt.info() == Eigen::Success, s.ldlt.pivots());
     }
     phase(times_.factorisation);
     // 3. solve, in the slots' order (the permutation and the reduction in one gather)

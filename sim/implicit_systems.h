@@ -179,6 +179,8 @@ class OrderedLDLT
     : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> {
  public:
   void refactorise(const Eigen::SparseMatrix<double>& upper) { factorize_preordered<true>(upper); }
+  /// D, without the copy vectorD() makes (the step loop allocates nothing).
+  const Eigen::VectorXd& pivots() const { return m_diag; }
 };
 
 }  // namespace detail

@@ -1,5 +1,5 @@
 // The fast simulator's energy safeguard: Newton iterations of backward Euler with a line
-// search after a linearly-implicit step that raised the energy (SceneDesc::max_newton_iterations).
+// search after a linearly-implicit step that raised the energy (Setup::max_newton_iterations).
 #include "wb/sim/simulator.h"
 #include "implicit_systems.h"
 
@@ -26,12 +26,12 @@ void Simulator::newton_safeguard(double energy_before) {
       kinetic += m3_[i] * u * (0.5 * c * u - v_old_[i]);
       Vg -= mg3_[i] * xt_[i];  // pinned vertices: constant, left out of both sides
     }
-    return kinetic + (spring_energy(scene_.springs, xt_.data()) + Vg) / dt2;
+    return kinetic + (spring_energy(springs_, xt_.data()) + Vg) / dt2;
   };
   for (int k = 1; k < scene_.max_newton_iterations; ++k) {
     if (energy().total() <= energy_before + tolerance) return;
     f_.setZero();
-    s.ldl.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+    s.ldl.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
     if (gravity_term_) f_ += mg3_;
     s.ldlt.refactorise(s.ldl.B.A);
     if (s.ldlt.info() != Eigen::Success)

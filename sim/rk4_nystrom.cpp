@@ -157,7 +157,7 @@ bool cpu_has_avx() {
 // inverse-mass or gravity passes: 12 arrays written per step. Returns T = 1/2 v^T M v after
 // the step. f_ is zero on entry and on exit.
 double Simulator::rk4_nystrom_step() {
-  const SpringSet& springs = scene_.springs;
+  const SpringSet& springs = springs_;
   const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
   const auto nonlinear = [&springs](const double* x, double* f) { add_spring_forces(springs, x, f); };
   const auto run = [&](auto gravity, const auto& forces) {

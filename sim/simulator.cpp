@@ -27,17 +27,18 @@ Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 
-Simulator::Simulator(SceneDesc scene) : scene_(std::move(scene)) {
+Simulator::Simulator(Setup setup) : scene_(std::move(setup)) {
   CoordinateMasses per(scene_);  // validates the scene first
+  springs_ = SpringSet(scene_.mesh);
   m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   const int n = vertices();
   const Skips& skip = scene_.skips;
-  q_ = flatten(scene_.X);
+  q_ = flatten(scene_.mesh.X);
   v_ = Eigen::VectorXd::Zero(3 * n);
   mg3_ = m3_.cwiseProduct(g3_);
   gravity_term_ = !(skip.zero_gravity && scene_.g.isZero(0));
   damping_term_ = !(skip.zero_damping && scene_.damping == 0);
-  linear_ = scene_.springs.linear();
+  linear_ = springs_.linear();
   f_ = Eigen::VectorXd::Zero(3 * n);
 
   const bool implicit = !is_explicit(scene_.integrator);
@@ -67,9 +68,9 @@ Simulator::Simulator(SceneDesc scene) : scene_(std::move(scene)) {
                        : Solver::cg;
     if (implicit && !skip.pattern) {
       s.generic = true;
-      s.natural.init_slots(natural_unknowns(n, scene_.pinned), scene_.m, mass_factor);
+      s.natural.init_slots(natural_unknowns(n, scene_.pinned), scene_.mesh.m, mass_factor);
       if (scene_.solver != Solver::ldlt) {
-        s.cgs.init_slots(s.natural.u, scene_.m, mass_factor);
+        s.cgs.init_slots(s.natural.u, scene_.mesh.m, mass_factor);
         s.cg = PreconditionedCG(s.cgs.u.slots(), scene_.preconditioner);
         if (scene_.solver == Solver::automatic) s.cg_other = PreconditionedCG(s.cgs.u.slots(), other);
       }
@@ -77,13 +78,13 @@ Simulator::Simulator(SceneDesc scene) : scene_(std::move(scene)) {
       const bool want_ldl = implicit && scene_.solver != Solver::cg;
       const bool want_cg = !implicit || scene_.solver != Solver::ldlt;
       if (want_ldl) {
-        s.ldl.init(scene_.springs, amd_unknowns(n, scene_.pinned, scene_.springs), scene_.m,
+        s.ldl.init(springs_, amd_unknowns(n, scene_.pinned, springs_), scene_.mesh.m,
                    mass_factor);
         s.ldlt.analyzePattern(s.ldl.B.A);  // symbolic analysis, once
         s.ldl_built = true;
       }
       if (want_cg) {
-        s.cgs.init(scene_.springs, natural_unknowns(n, scene_.pinned), scene_.m, mass_factor);
+        s.cgs.init(springs_, natural_unknowns(n, scene_.pinned), scene_.mesh.m, mass_factor);
         s.cg = PreconditionedCG(s.cgs.u.slots(), scene_.preconditioner);
         if (scene_.solver == Solver::automatic) s.cg_other = PreconditionedCG(s.cgs.u.slots(), other);
         s.cg_built = true;
@@ -93,13 +94,12 @@ Simulator::Simulator(SceneDesc scene) : scene_(std::move(scene)) {
         // and factorise it once; each step then only computes f and solves.
         const double dt2 = scene_.dt * scene_.dt;
         if (s.ldl_built) {
-          s.ldl.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+          s.ldl.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
           s.ldlt.refactorise(s.ldl.B.A);
-          if (s.ldlt.info() != Eigen::Success)
-            throw std::runtime_error("the constant matrix M - dt^2 K could not be factorised");
+          check_pivots(s.ldlt.info() == Eigen::Success, s.ldlt.pivots());
         }
         if (s.cg_built) {
-          s.cgs.assemble(scene_.springs, scene_.hessian, dt2, q_.data(), f_.data());
+          s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
           s.cg.set_preconditioner(s.cgs.B);
           if (scene_.solver == Solver::automatic) s.cg_other.set_preconditioner(s.cgs.B);
         }
@@ -123,7 +123,7 @@ void Simulator::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   stable_dt_ = omega_ = -1;
 }
 
-Energy Simulator::energy() const { return sim::energy(scene_, q_, v_); }
+MeshEnergy Simulator::energy() const { return sim::energy(scene_, springs_, q_, v_); }
 
 // ---------------------------------------------------------------------------------------------
 // Anchors: outside springs to points in space
@@ -216,7 +216,7 @@ std::string Simulator::stages() const {
   std::ostringstream out;
   const Skips& skip = scene_.skips;
   const bool implicit = !is_explicit(scene_.integrator);
-  out << name(scene_.integrator) << ", " << vertices() << " vertices, " << scene_.springs.size()
+  out << name(scene_.integrator) << ", " << vertices() << " vertices, " << springs_.size()
       << " springs, " << scene_.pinned.size() << " pinned\n";
   if (!implicit)
     out << (imp_ ? "forces and stiffness K assembled (stiffness skip off)\n"

@@ -24,11 +24,11 @@ double Simulator::max_frequency() const {
   const auto apply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
     const Eigen::VectorXd z = s.cwiseProduct(x);
     y.setZero(N);
-    for (int j = 0; j < scene_.springs.size(); ++j) {
+    for (int j = 0; j < springs_.size(); ++j) {
       double fa[3], H[6];
-      spring_force_and_hessian(scene_.springs, j, q_start_.data(), scene_.hessian, fa, H);
-      const int a = 3 * scene_.springs.a[static_cast<std::size_t>(j)];
-      const int b = 3 * scene_.springs.b[static_cast<std::size_t>(j)];
+      spring_force_and_hessian(springs_, j, q_start_.data(), scene_.hessian, fa, H);
+      const int a = 3 * springs_.a[static_cast<std::size_t>(j)];
+      const int b = 3 * springs_.b[static_cast<std::size_t>(j)];
       for (int r = 0; r < 3; ++r) {
         double Hd = 0;
         for (int c = 0; c < 3; ++c) Hd += H[sym6(r, c)] * (z[b + c] - z[a + c]);

@@ -10,6 +10,8 @@
 #include "progress.h"
 #include "scene_file.h"
 
+#include "wb/scene.h"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -17,15 +19,10 @@
 
 namespace wb::simulate {
 
-struct Energies {
-  double T = 0, V_springs = 0, V_gravity = 0;
-  double total() const { return T + V_springs + V_gravity; }
-};
-
 struct Frame {
   double t = 0;
   Eigen::VectorXd q;  ///< 3#V positions
-  Energies E;
+  MeshEnergy E;
 };
 
 struct Run {
@@ -41,7 +38,7 @@ class Recorder {
   /// After step n (0: the start state): true when a frame is due at this step.
   bool due(long n) const;
   /// Records the state after step n as every frame due then, and reports the progress.
-  void record(long n, const Eigen::VectorXd& q, const Energies& E);
+  void record(long n, const Eigen::VectorXd& q, const MeshEnergy& E);
   /// Reports the progress after step n without recording.
   void tick(long n) { progress_.update(n); }
   Run finish(std::string method, long steps);

@@ -15,11 +15,6 @@ namespace wb::simulate {
 
 namespace {
 
-Energies energies(const Scene& scene, const MeshState& s) {
-  const MeshEnergy e = mesh_energy(scene, s);
-  return {e.T, e.V_springs, e.V_gravity};
-}
-
 Method chapter_method(const std::string& integrator) {
   static const std::map<std::string, Method> methods = {
       {"forward_euler", {"forward Euler", forward_euler_step}},
@@ -65,10 +60,10 @@ double stable_dt_bound(const Scene& scene, const std::string& integrator) {
 Run linearly_implicit(const Scene& scene, Recorder& rec, long steps) {
   Simulation sim(scene);
   MeshState s = rest_state(scene);
-  rec.record(0, s.q, energies(scene, s));
+  rec.record(0, s.q, mesh_energy(scene, s));
   for (long n = 1; n <= steps; ++n) {
     s = sim.step(s);
-    if (rec.due(n)) rec.record(n, s.q, energies(scene, s));
+    if (rec.due(n)) rec.record(n, s.q, mesh_energy(scene, s));
     else rec.tick(n);
   }
   return rec.finish("linearly-implicit Euler (chapter 7's wb::Simulation)", steps);
@@ -81,7 +76,7 @@ Run chapter_steps(const Scene& scene, const std::string& integrator, Recorder& r
                                        std::to_string(scene.mesh.vertices()) + "); use linearly_implicit");
   IntegrateOptions options;
   options.observe = [&](long n, double, const State& y) {
-    if (rec.due(n)) rec.record(n, y.q, energies(scene, {y.q, y.v}));
+    if (rec.due(n)) rec.record(n, y.q, mesh_energy(scene, {y.q, y.v}));
     else rec.tick(n);
   };
   const MeshState start = rest_state(scene);

@@ -141,7 +141,7 @@ void draw(const std::string& out, const std::string& script_dir, const SceneFile
 }
 
 std::string summary(const SceneFile& scene, const Run& run, double seconds) {
-  const Energies &first = run.frames.front().E, &last = run.frames.back().E;
+  const MeshEnergy &first = run.frames.front().E, &last = run.frames.back().E;
   std::ostringstream out;
   out.precision(4);
   out << scene.name << ": " << parameters(scene) << "; " << run.method << "; " << run.steps

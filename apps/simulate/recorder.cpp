@@ -13,7 +13,7 @@ Recorder::Recorder(const SceneFile& scene, Progress& progress)
 
 bool Recorder::due(long n) const { return next_ < frame_steps_.size() && frame_steps_[next_] == n; }
 
-void Recorder::record(long n, const Eigen::VectorXd& q, const Energies& E) {
+void Recorder::record(long n, const Eigen::VectorXd& q, const MeshEnergy& E) {
   for (; due(n); ++next_) run_.frames.push_back({times_[static_cast<Eigen::Index>(next_)], q, E});
   tick(n);
 }

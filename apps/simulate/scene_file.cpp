@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 namespace wb::simulate {
@@ -232,7 +233,14 @@ void read_run(const json& root, double duration_override, SceneFile& s) {
 
 }  // namespace
 
-Scene SceneFile::scene() const { return Scene(mesh, pinned, g, dt, damping, hessian); }
+Scene SceneFile::scene() const {
+  static const std::map<std::string, Integrator> integrators = {
+      {"forward_euler", Integrator::forward_euler}, {"symplectic_euler", Integrator::symplectic_euler},
+      {"heun", Integrator::heun}, {"rk4", Integrator::rk4}, {"linearly_implicit", Integrator::linearly_implicit}};
+  Scene s(mesh, pinned, g, dt, damping, hessian);
+  if (const auto it = integrators.find(integrator); it != integrators.end()) s.integrator = it->second;
+  return s;
+}
 
 long SceneFile::steps() const { return std::lround(duration / dt); }
 

@@ -38,7 +38,8 @@ struct SceneFile {
   double tolerance = 1e-6;   ///< the adaptive pairs' error per step
   double dt = 0, duration = 0, fps = 30;
 
-  /// The scene as chapter 7's wb::Scene (checks it).
+  /// The scene as the workbook's wb::Scene (checks it), with its integrator when it is one of
+  /// wb::Integrator's (backward Euler and the adaptive pairs are the engines' own choices).
   Scene scene() const;
   /// Steps of dt over the duration: round(duration / dt).
   long steps() const;

@@ -6,6 +6,7 @@
 
 #include "wb/core.h"
 #include "wb/mesh.h"
+#include "wb/step_check.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -67,18 +68,7 @@ Eigen::SparseMatrix<double> assemble_projected_stiffness(const VectorXd& q,
                                                          const Eigen::MatrixXi& E,
                                                          const VectorXd& l0, const VectorXd& k);
 
-/// What the diagonal D of an LDL^T factorisation says about the matrix (Sylvester's law of
-/// inertia: as many negative pivots as negative eigenvalues).
-struct StepMatrixPivots {
-  /// below this times the largest pivot, the smallest counts as zero (singular)
-  static constexpr double kSingularRatio = 1e-13;
-  bool factorised = false;   ///< info() == Success (false: a zero pivot stopped it)
-  double smallest = 0, largest = 0;
-  long negative = 0;         ///< the number of negative pivots
-  bool positive_definite() const;
-  /// "SYSTEM is indefinite: 3 negative pivots ..., the smallest -12.5. ... Cures: ..."
-  std::string describe(const std::string& system) const;
-};
+/// The pivots of `ldlt`'s D (wb/step_check.h: StepMatrixPivots, and the drivers' IndefiniteStep).
 StepMatrixPivots step_matrix_pivots(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& ldlt);
 
 

@@ -1,10 +1,8 @@
-// Given code (not an exercise): the projected stiffness and the check of a step matrix's
-// LDL^T factorisation, declared in assembly.h.
+// Given code (not an exercise): the projected stiffness, and the pivots of a step matrix's
+// LDL^T factorisation (wb/step_check.h), declared in assembly.h.
 #include "assembly.h"
 #include "springs_3d.h"
 
-#include <sstream>
-#include <string>
 
 namespace wb {
 
@@ -20,37 +18,8 @@ Eigen::SparseMatrix<double> assemble_projected_stiffness(const VectorXd& q,
 }
 
 StepMatrixPivots step_matrix_pivots(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& ldlt) {
-  StepMatrixPivots p;
-  p.factorised = ldlt.info() == Eigen::Success;
-  if (!p.factorised || ldlt.vectorD().size() == 0) return p;
-  const VectorXd& D = ldlt.vectorD();
-  p.smallest = D.minCoeff();
-  p.largest = D.maxCoeff();
-  p.negative = (D.array() < 0).count();
-  return p;
-}
-
-bool StepMatrixPivots::positive_definite() const {
-  return factorised && negative == 0 && smallest > kSingularRatio * largest;
-}
-
-std::string StepMatrixPivots::describe(const std::string& system) const {
-  std::ostringstream out;
-  out.precision(4);
-  if (!factorised)
-    out << system << " is singular: its LDL^T factorisation met a zero pivot";
-  else if (negative > 0)
-    out << system << " is indefinite: " << negative << " negative pivot" << (negative > 1 ? "s" : "")
-        << " in D of its LDL^T factorisation, the smallest " << smallest;
-  else
-    out << system << " is singular to working precision: its smallest pivot " << smallest
-        << " is below " << kSingularRatio << " times its largest " << largest;
-  out << ". The linearly-implicit step on it would gain energy or have no unique solution. Cures: a smaller dt (the system is "
-         "M - dt^2 K: compressed springs make K indefinite, and dt^2 scales that part), or the "
-         "projected spring Hessian, 1 - l0/l clamped at 0 (chapter 5's "
-         "projected_spring_hessian, Scene::hessian = wb::Hessian::projected), which keeps it "
-         "positive definite for any dt";
-  return out.str();
+  const bool factorised = ldlt.info() == Eigen::Success;
+  return factorised ? step_matrix_pivots(ldlt.vectorD(), true) : step_matrix_pivots(VectorXd(), false);
 }
 
 }  // namespace wb

@@ -4,7 +4,6 @@
 #include "springs_3d.h"
 
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -63,23 +62,6 @@ MeshState rest_state(const Scene& scene) {
   const VectorXd q = flatten(scene.mesh.X);
   return {q, VectorXd::Zero(q.size())};
 }
-
-namespace {
-
-std::string indefinite_step_message(long step, double dt, const StepMatrixPivots& pivots,
-                                    const std::string& system) {
-  std::ostringstream out;
-  out.precision(6);
-  out << "linearly-implicit Euler stopped before step " << step << " (dt = " << dt
-      << "): " << pivots.describe(system);
-  return out.str();
-}
-
-}  // namespace
-
-IndefiniteStep::IndefiniteStep(long step, double dt, const StepMatrixPivots& pivots,
-                               const std::string& system)
-    : Diverged(indefinite_step_message(step, dt, pivots, system), step), pivots_(pivots) {}
 
 // ---------------------------------------------------------------------------------------------
 // Simulation: M, (1 + dt alpha) M and P once; f, K (and the check of the step matrix) each step

@@ -11,6 +11,7 @@
 #include "integrator.h"
 #include "pins.h"
 #include "wb/scene.h"
+#include "wb/step_check.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -22,11 +23,7 @@ namespace wb {
 /// Gravity's force on every vertex, the 3n-vector (m_0 g, ..., m_{n-1} g) = -dV_g/dq.
 VectorXd gravity_forces(const VectorXd& q, const VectorXd& m, const Vector3d& g);
 
-/// The energies of a scene's state: kinetic, springs, gravity (chapter 5's functions).
-struct MeshEnergy {
-  double T = 0, V_springs = 0, V_gravity = 0;
-  double total() const { return T + V_springs + V_gravity; }
-};
+/// The energies of a scene's state (wb/scene.h): kinetic, springs, gravity (chapter 5's functions).
 MeshEnergy mesh_energy(const Scene& scene, const MeshState& s);
 
 /// The potential energy of the springs and gravity at q (chapter 5's functions).
@@ -41,18 +38,6 @@ Dynamics mesh_dynamics(const Scene& scene);
 
 /// The scene at rest: q = flatten(mesh.X), v = 0.
 MeshState rest_state(const Scene& scene);
-
-/// Thrown by Simulation::step when the step's matrix, M - dt^2 K or P (M - dt^2 K) P^T (with
-/// (1 + dt alpha) M under damping), is not positive definite: the step it would take gains
-/// energy. The message names the step, the smallest pivot of D and the cures.
-class IndefiniteStep : public Diverged {
- public:
-  IndefiniteStep(long step, double dt, const StepMatrixPivots& pivots, const std::string& system);
-  const StepMatrixPivots& pivots() const { return pivots_; }
-
- private:
-  StepMatrixPivots pivots_;
-};
 
 /// A scene's simulation: M, (1 + dt alpha) M and P are made once (b is q's pinned part: the
 /// step keeps it, pinned velocities being 0); every step assembles f and K.

@@ -37,7 +37,11 @@ NotImplemented::NotImplemented(const std::string& function, const std::string& f
 Diverged::Diverged(const std::string& method, long step, double dt, double stable_dt_bound)
     : std::runtime_error(
           method + " diverged at step " + std::to_string(step) + " with dt = " + number(dt) +
-          (std::isfinite(stable_dt_bound)
+          (stable_dt_bound == 0
+               ? std::string("; no time step is stable for this method on this problem (it gains "
+                             "energy at every dt on an undamped oscillation): use symplectic "
+                             "Euler, RK4 or an implicit step")
+           : std::isfinite(stable_dt_bound)
                ? "; its stable step bound for this problem is dt < " + number(stable_dt_bound)
                : std::string("; this method has no stable step bound for this problem"))),
       step_(step),

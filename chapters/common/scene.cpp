@@ -29,15 +29,43 @@ void validate_anchors(long n, const std::vector<Anchor>& anchors) {
   }
 }
 
+const char* name(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::forward_euler: return "forward Euler";
+    case Integrator::symplectic_euler: return "symplectic Euler";
+    case Integrator::heun: return "Heun";
+    case Integrator::rk4: return "RK4";
+    case Integrator::linearly_implicit: return "linearly-implicit Euler";
+  }
+  return "?";
+}
+
+bool is_explicit(Integrator integrator) { return integrator != Integrator::linearly_implicit; }
+
+void validate_scene(const Scene& scene) {
+  validate_mesh(scene.mesh);
+  validate_pins(scene.mesh.vertices(), scene.pinned);
+  require_finite("gravity g", Eigen::VectorXd(scene.g));
+  require_positive("time step dt", scene.dt);
+  require_non_negative("damping alpha", scene.damping);
+}
+
 Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
              double damping_, Hessian hessian_)
     : mesh(std::move(mesh_)), pinned(std::move(pinned_)), g(g_), dt(dt_), damping(damping_),
       hessian(hessian_) {
-  validate_mesh(mesh);
-  validate_pins(mesh.vertices(), pinned);
-  require_finite("gravity g", Eigen::VectorXd(g));
-  require_positive("time step dt", dt);
-  require_non_negative("damping alpha", damping);
+  validate_scene(*this);
+}
+
+Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
+             Integrator integrator_)
+    : Scene(std::move(mesh_), std::move(pinned_), g_, dt_) {
+  integrator = integrator_;
+}
+
+Scene with_integrator(Scene scene, Integrator integrator) {
+  scene.integrator = integrator;
+  return scene;
 }
 
 Eigen::VectorXi top_corners(int nx, int ny) {

@@ -5,7 +5,7 @@
 //   textbook  chapter 7's given driver, wb::Simulation: chapters 5-7's functions (the
 //             reference's, or the student's in `./workbook demo --student`), every step.
 // Both are built from one wb::Scene and keep it as their own: the step reads the scene's dt,
-// damping, masses and stiffnesses from there, and values() reads them back from there. The
+// damping, masses and stiffnesses from there, and scene() gives that very scene back. The
 // mouse is an anchor (wb/scene.h), which both drivers take into their implicit step.
 #pragma once
 
@@ -21,14 +21,6 @@ namespace demo {
 
 enum class Kernels { fast, textbook };
 
-/// The slider values as the kernels' scene holds them.
-struct SceneValues {
-  double k;        ///< the structural springs' stiffness, N/m
-  double damping;  ///< alpha of the damping force -alpha M v, 1/s
-  double dt;       ///< the time step, s
-  double mass;     ///< the cloth's total mass, kg
-};
-
 class ClothKernels {
  public:
   virtual ~ClothKernels() = default;
@@ -43,7 +35,8 @@ class ClothKernels {
   virtual void set_anchors(const std::vector<wb::Anchor>& anchors) = 0;
   /// T + V_springs + V_gravity of the state, J (each kernel set's own energy functions).
   virtual double energy() const = 0;
-  virtual SceneValues values() const = 0;
+  /// The scene the steps read (dt, damping, masses, stiffnesses): the driver's own copy.
+  virtual const wb::Scene& scene() const = 0;
   /// Which kernels run, for the page: e.g. "fast engine (sim/, CG, multigrid)".
   virtual std::string description() const = 0;
 };

@@ -10,8 +10,8 @@ namespace {
 
 namespace sim = wb::sim;
 
-sim::SceneDesc engine_scene(const wb::Scene& scene) {
-  sim::SceneDesc d(scene, sim::Integrator::linearly_implicit);
+sim::Setup engine_scene(const wb::Scene& scene) {
+  sim::Setup d(scene);
   d.solver = sim::Solver::cg;
   d.preconditioner = sim::PreconditionedCG::Preconditioner::multigrid;
   return d;
@@ -27,10 +27,7 @@ class FastKernels final : public ClothKernels {
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override { simulator_.set_state(q, v); }
   void set_anchors(const std::vector<wb::Anchor>& anchors) override { simulator_.set_anchors(anchors); }
   double energy() const override { return simulator_.energy().total(); }
-  SceneValues values() const override {
-    const sim::SceneDesc& scene = simulator_.scene();
-    return {scene.springs.k[0], scene.damping, scene.dt, scene.m.sum()};
-  }
+  const wb::Scene& scene() const override { return simulator_.scene(); }
   std::string description() const override {
     return "fast engine (sim/, " + simulator_.solver_description() + ")";  // describe(), and the solver
   }

@@ -68,9 +68,9 @@ void ImplicitCloth::set_params(const ImplicitParams& params) {
 
 ImplicitParams ImplicitCloth::params() const {
   if (!kernels_) return asked_;
-  const SceneValues s = kernels_->values();
+  const wb::Scene& s = kernels_->scene();  // the slider values as the step reads them
   ImplicitParams p;
-  p.k = s.k, p.damping = s.damping, p.dt = s.dt, p.mass = s.mass, p.n = asked_.n;
+  p.k = s.mesh.k[0], p.damping = s.damping, p.dt = s.dt, p.mass = s.mesh.m.sum(), p.n = asked_.n;
   return p;
 }
 

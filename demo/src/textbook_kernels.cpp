@@ -33,10 +33,7 @@ class TextbookKernels final : public ClothKernels {
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override { s_ = {q, v}; }
   void set_anchors(const std::vector<wb::Anchor>& anchors) override { simulation_.set_anchors(anchors); }
   double energy() const override { return wb::mesh_energy(simulation_.scene(), s_).total(); }
-  SceneValues values() const override {
-    const wb::Scene& scene = simulation_.scene();
-    return {scene.mesh.k[0], scene.damping, scene.dt, scene.mesh.m.sum()};
-  }
+  const wb::Scene& scene() const override { return simulation_.scene(); }
   std::string description() const override { return describe(Kernels::textbook); }
 
  private:

@@ -22,13 +22,13 @@ namespace {
 
 namespace sim = wb::sim;
 
-sim::SceneDesc chain_scene() {
-  return sim::SceneDesc(wb::bench::wp_chain(), wb::bench::wp_chain_pins(), wb::bench::gravity, 0.01,
-                        sim::Integrator::rk4);
+sim::Setup chain_scene() {
+  return sim::Setup(wb::bench::wp_chain(), wb::bench::wp_chain_pins(), wb::bench::gravity, 0.01,
+                        wb::Integrator::rk4);
 }
 
-Eigen::VectorXd start(const sim::SceneDesc& scene) {
-  const Eigen::VectorXd q0 = wb::flatten(scene.X);
+Eigen::VectorXd start(const sim::Setup& scene) {
+  const Eigen::VectorXd q0 = wb::flatten(scene.mesh.X);
   Eigen::VectorXd y0(2 * q0.size());
   y0 << q0, Eigen::VectorXd::Zero(q0.size());
   return y0;
@@ -97,7 +97,7 @@ TEST(AdaptivePairs, SatisfyTheOrderConditionsUpToOrderFive) {
 // ---------------------------------------------------------------- the Nystrom form
 
 TEST(AdaptiveNystrom, Rk87IsGslsRk8pdStepForStep) {
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   const wb::bench::MeshProblem p(scene);
   sim::AdaptiveNystrom a(scene, sim::prince_dormand_87(), 1e-8);
   const double h = 0.01;
@@ -112,7 +112,7 @@ TEST(AdaptiveNystrom, Rk87IsGslsRk8pdStepForStep) {
 
 TEST(AdaptiveNystrom, Dp54IsOdeintsDopri5StepForStep) {
   namespace ode = boost::numeric::odeint;
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   const wb::bench::MeshProblem p(scene);
   sim::AdaptiveNystrom a(scene, sim::dormand_prince_54(), 1e-8);
   const double h = 0.005;
@@ -132,7 +132,7 @@ TEST(AdaptiveNystrom, Dp54IsOdeintsDopri5StepForStep) {
 }
 
 TEST(AdaptiveNystrom, ConvergeWithOrdersFiveAndEight) {
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   const wb::bench::MeshProblem p(scene);
   const double T = 0.2;
   const Eigen::VectorXd ref = gsl_reference(p, start(scene), T);
@@ -154,7 +154,7 @@ TEST(AdaptiveNystrom, ConvergeWithOrdersFiveAndEight) {
 // ---------------------------------------------------------------- the controller
 
 TEST(AdaptiveNystrom, ErrorFollowsTheTolerance) {
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   const wb::bench::MeshProblem p(scene);
   const double T = 1.0;
   const Eigen::VectorXd ref = gsl_reference(p, start(scene), T);
@@ -174,7 +174,7 @@ TEST(AdaptiveNystrom, ErrorFollowsTheTolerance) {
 }
 
 TEST(AdaptiveNystrom, AdvancingTwiceIsAdvancingOnce) {
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   sim::AdaptiveNystrom once(scene, sim::prince_dormand_87(), 1e-10), twice(scene, sim::prince_dormand_87(), 1e-10);
   once.advance(0.6);
   twice.advance(0.25);
@@ -184,20 +184,20 @@ TEST(AdaptiveNystrom, AdvancingTwiceIsAdvancingOnce) {
 }
 
 TEST(AdaptiveNystrom, PinnedVerticesStayPut) {
-  const sim::SceneDesc scene = chain_scene();
+  const sim::Setup scene = chain_scene();
   sim::AdaptiveNystrom a(scene, sim::dormand_prince_54(), 1e-6);
   a.advance(0.5);
-  EXPECT_EQ((a.q().head<3>() - wb::flatten(scene.X).head<3>()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((a.q().head<3>() - wb::flatten(scene.mesh.X).head<3>()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(a.v().head<3>().cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(AdaptiveNystrom, RejectsBadInputWithClearErrors) {
-  sim::SceneDesc damped = chain_scene();
+  sim::Setup damped = chain_scene();
   damped.damping = 0.1;
   EXPECT_THROW(sim::AdaptiveNystrom(damped, sim::dormand_prince_54(), 1e-6), std::invalid_argument);
   EXPECT_THROW(sim::AdaptiveNystrom(chain_scene(), sim::dormand_prince_54(), 0.0), std::invalid_argument);
-  sim::SceneDesc negative_mass = chain_scene();
-  negative_mass.m[3] = -0.01;  // the scene is validated as the Simulator's is
+  sim::Setup negative_mass = chain_scene();
+  negative_mass.mesh.m[3] = -0.01;  // the scene is validated as the Simulator's is
   EXPECT_THROW(sim::AdaptiveNystrom(negative_mass, sim::dormand_prince_54(), 1e-6), std::invalid_argument);
   sim::EmbeddedPair implicit_pair = sim::dormand_prince_54();
   implicit_pair.A(0, 0) = 0.5;

@@ -30,14 +30,18 @@ wb::Scene cloth_scene(double dt) {
 
 // The anchor as the scene it stands for: one more vertex, pinned at x*, and a spring of rest
 // length 0 and stiffness k from it to the anchored vertex (its mass is never used: pinned).
-sim::SceneDesc with_anchor_vertex(sim::SceneDesc d, const wb::Anchor& a) {
-  const auto n = static_cast<int>(d.m.size());
-  d.springs.a.push_back(a.vertex), d.springs.b.push_back(n);
-  d.springs.l0.push_back(0), d.springs.k.push_back(a.k);
-  d.X.conservativeResize(n + 1, 3);
-  d.X.row(n) = a.target.transpose();
-  d.m.conservativeResize(n + 1);
-  d.m[n] = 1;
+sim::Setup with_anchor_vertex(sim::Setup d, const wb::Anchor& a) {
+  wb::Mesh& mesh = d.mesh;
+  const auto n = static_cast<int>(mesh.vertices());
+  const auto j = static_cast<int>(mesh.springs());
+  mesh.E.conservativeResize(j + 1, 2);
+  mesh.E.row(j) << a.vertex, n;
+  mesh.l0.conservativeResize(j + 1), mesh.k.conservativeResize(j + 1);
+  mesh.l0[j] = 0, mesh.k[j] = a.k;
+  mesh.X.conservativeResize(n + 1, 3);
+  mesh.X.row(n) = a.target.transpose();
+  mesh.m.conservativeResize(n + 1);
+  mesh.m[n] = 1;
   d.pinned.conservativeResize(d.pinned.size() + 1);
   d.pinned[d.pinned.size() - 1] = n;
   return d;
@@ -60,7 +64,7 @@ TEST(Anchors, ImplicitPullMatchesTheSceneItStandsForAndChapter7ForEverySolver) {
   reference.set_anchors({});
   const wb::MeshState released = reference.run(held, 20, 20).back();
   // the same 40 steps in the scene with the anchor's vertex and spring
-  sim::SceneDesc oracle_desc = with_anchor_vertex(sim::SceneDesc(scene, sim::Integrator::linearly_implicit), pull);
+  sim::Setup oracle_desc = with_anchor_vertex(sim::Setup(scene), pull);
   sim::Simulator oracle(oracle_desc);
   oracle.run(40);
   const Eigen::Index n3 = held.q.size();
@@ -70,7 +74,7 @@ TEST(Anchors, ImplicitPullMatchesTheSceneItStandsForAndChapter7ForEverySolver) {
   using P = sim::PreconditionedCG::Preconditioner;
   for (bool pattern : {true, false})
     for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg, sim::Solver::automatic}) {
-      sim::SceneDesc d(scene, sim::Integrator::linearly_implicit);
+      sim::Setup d(scene);
       d.solver = solver;
       d.preconditioner = P::multigrid;
       d.cg_tolerance = 1e-13;
@@ -94,7 +98,7 @@ TEST(Anchors, LinearSceneRefactorisesWhileAnchoredAndAfterTheRelease) {
   reference.set_anchors({});
   s_ref = reference.run(s_ref, 25, 25).back();
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg}) {
-    sim::SceneDesc d(scene, sim::Integrator::linearly_implicit);
+    sim::Setup d(scene);
     d.solver = solver;
     d.cg_tolerance = 1e-14;
     sim::Simulator once(d);
@@ -108,9 +112,9 @@ TEST(Anchors, LinearSceneRefactorisesWhileAnchoredAndAfterTheRelease) {
 // Every explicit integrator adds the anchor's force (RK4 leaves its fused form for it).
 TEST(Anchors, ExplicitPullMatchesTheSceneItStandsFor) {
   const wb::Scene scene = cloth_scene(2e-4);
-  for (sim::Integrator I : {sim::Integrator::symplectic_euler, sim::Integrator::heun, sim::Integrator::rk4})
+  for (wb::Integrator I : {wb::Integrator::symplectic_euler, wb::Integrator::heun, wb::Integrator::rk4})
     for (double damping : {0.0, 0.6}) {
-      sim::SceneDesc d(scene, I);
+      sim::Setup d(wb::with_integrator(scene, I));
       d.damping = damping;
       sim::Simulator oracle(with_anchor_vertex(d, pull));
       sim::Simulator s(d);
@@ -124,7 +128,7 @@ TEST(Anchors, ExplicitPullMatchesTheSceneItStandsFor) {
 
 TEST(Anchors, PinnedVertexStaysPutAndBadAnchorsAreRefused) {
   const wb::Scene scene = cloth_scene(1.0 / 30);
-  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  sim::Simulator s(scene);
   const int pin = scene.pinned[0];
   s.set_anchors({{pin, Eigen::Vector3d(3, 3, 3), 1e4}});
   s.run(10);
@@ -139,7 +143,7 @@ TEST(Anchors, PinnedVertexStaysPutAndBadAnchorsAreRefused) {
   refused({-1, Eigen::Vector3d::Zero(), 10}, "negative vertex");
   refused({3, Eigen::Vector3d(nan, 0, 0), 10}, "target not finite");
   refused({3, Eigen::Vector3d::Zero(), 0}, "stiffness 0");
-  sim::SceneDesc guarded(scene, sim::Integrator::linearly_implicit);
+  sim::Setup guarded(scene);
   guarded.max_newton_iterations = 4;
   sim::Simulator safeguarded(guarded);
   EXPECT_THROW(safeguarded.set_anchors({pull}), std::invalid_argument);
@@ -150,7 +154,7 @@ TEST(Anchors, PinnedVertexStaysPutAndBadAnchorsAreRefused) {
 TEST(Anchors, ForcesThatOverflowAreReportedAsDivergedByEverySolver) {
   const wb::Scene scene = cloth_scene(1.0 / 30);
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg, sim::Solver::automatic}) {
-    sim::SceneDesc d(scene, sim::Integrator::linearly_implicit);
+    sim::Setup d(scene);
     d.solver = solver;
     sim::Simulator s(d);
     VectorXd q = s.q();

@@ -10,13 +10,13 @@
 namespace {
 
 TEST(BenchProblems, MeshJacobianMatchesFiniteDifferences) {
-  const wb::sim::SceneDesc scene(wb::chain(7, 0.1, 40.0, 0.03), Eigen::VectorXi::Constant(1, 0),
-                                 Eigen::Vector3d(0, 0, -9.81), 0.01, wb::sim::Integrator::rk4);
+  const wb::sim::Setup scene(wb::chain(7, 0.1, 40.0, 0.03), Eigen::VectorXi::Constant(1, 0),
+                                 Eigen::Vector3d(0, 0, -9.81), 0.01, wb::Integrator::rk4);
   const wb::bench::MeshProblem p(scene);
   const std::size_t d = p.dim();
   Eigen::VectorXd y(static_cast<Eigen::Index>(d));
   for (std::size_t i = 0; i < d; ++i) y[static_cast<Eigen::Index>(i)] = 0.1 * std::sin(1.3 * static_cast<double>(i));
-  y.head(21) += wb::flatten(scene.X);
+  y.head(21) += wb::flatten(scene.mesh.X);
   std::vector<double> J(d * d);
   p.jacobian(y.data(), J.data());
   Eigen::VectorXd fp(static_cast<Eigen::Index>(d)), fm(static_cast<Eigen::Index>(d));
@@ -37,8 +37,8 @@ TEST(BenchProblems, MeshJacobianMatchesFiniteDifferences) {
 
 TEST(BenchProblems, MeshSlopeIsTheSimulatorsAcceleration) {
   // one forward Euler step of the Simulator is y + h F(y)
-  wb::sim::SceneDesc scene(wb::grid_cloth(4, 3, 0.6, 0.4, {70.0, 9.0, 0.0}, 0.2), wb::top_corners(4, 3),
-                           Eigen::Vector3d(0, 0, -9.81), 1e-3, wb::sim::Integrator::forward_euler);
+  wb::sim::Setup scene(wb::grid_cloth(4, 3, 0.6, 0.4, {70.0, 9.0, 0.0}, 0.2), wb::top_corners(4, 3),
+                           Eigen::Vector3d(0, 0, -9.81), 1e-3, wb::Integrator::forward_euler);
   const wb::bench::MeshProblem p(scene);
   wb::sim::Simulator s(scene);
   Eigen::VectorXd y(static_cast<Eigen::Index>(p.dim())), F(y.size());

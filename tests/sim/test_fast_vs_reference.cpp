@@ -45,9 +45,9 @@ wb::MeshState chapter7_steps(const wb::Mesh& mesh, const Eigen::VectorXi& pins, 
   return s;
 }
 
-sim::Simulator make(const wb::Mesh& mesh, const Eigen::VectorXi& pins, double dt, sim::Integrator I,
+sim::Simulator make(const wb::Mesh& mesh, const Eigen::VectorXi& pins, double dt, wb::Integrator I,
                     sim::Solver solver = sim::Solver::ldlt) {
-  sim::SceneDesc d(mesh, pins, g, dt, I);
+  sim::Setup d(mesh, pins, g, dt, I);
   d.solver = solver;
   d.cg_tolerance = 1e-13;
   return sim::Simulator(d);
@@ -57,7 +57,7 @@ TEST(FastPath, ImplicitPinnedClothMatchesChapter7ReducedStep) {
   const wb::Mesh cloth = small_cloth();
   const Eigen::VectorXi pins = wb::top_corners(7, 6);
   const wb::MeshState ref = chapter7_steps(cloth, pins, 1.0 / 30, 60);
-  sim::Simulator s = make(cloth, pins, 1.0 / 30, sim::Integrator::linearly_implicit);
+  sim::Simulator s = make(cloth, pins, 1.0 / 30, wb::Integrator::linearly_implicit);
   s.run(60);
   EXPECT_LT(max_diff(s.q(), ref.q), 1e-10) << s.stages();
   EXPECT_LT(max_diff(s.v(), ref.v), 1e-10);
@@ -67,7 +67,7 @@ TEST(FastPath, ImplicitFreeClothMatchesChapter6Step) {
   const wb::Mesh cloth = small_cloth();
   const wb::MeshState ref = chapter7_steps(cloth, Eigen::VectorXi(0), 0.02, 40);
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg}) {
-    sim::Simulator s = make(cloth, Eigen::VectorXi(0), 0.02, sim::Integrator::linearly_implicit, solver);
+    sim::Simulator s = make(cloth, Eigen::VectorXi(0), 0.02, wb::Integrator::linearly_implicit, solver);
     s.run(40);
     EXPECT_LT(max_diff(s.q(), ref.q), 1e-10) << sim::name(solver);
     EXPECT_LT(max_diff(s.v(), ref.v), 1e-10) << sim::name(solver);
@@ -78,7 +78,7 @@ TEST(FastPath, ImplicitClothMatchesTheGivenChapter7Driver) {
   const wb::Scene scene(small_cloth(), wb::top_corners(7, 6), g, 1.0 / 60);
   wb::Simulation reference(scene);
   const auto frames = reference.run(wb::rest_state(scene), 45, 45);
-  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  sim::Simulator s(scene);
   s.run(45);
   EXPECT_LT(max_diff(s.q(), frames.back().q), 1e-10);
   EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
@@ -90,7 +90,7 @@ TEST(FastPath, DampedProjectedClothMatchesTheGivenChapter7Driver) {
   const wb::Scene scene(small_cloth(), wb::top_corners(7, 6), g, 1.0 / 30, 0.7, wb::Hessian::projected);
   wb::Simulation reference(scene);
   const auto frames = reference.run(wb::rest_state(scene), 45, 45);
-  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  sim::Simulator s(scene);
   s.run(45);
   EXPECT_LT(max_diff(s.q(), frames.back().q), 1e-10) << s.stages();
   EXPECT_LT(max_diff(s.v(), frames.back().v), 1e-10);
@@ -103,12 +103,12 @@ TEST(FastPath, ChapterStepsOnTheMeshDynamicsMatchTheExplicitPath) {
   const wb::Scene scene(small_cloth(), wb::top_corners(7, 6), g, 2e-4, 0.4);
   const wb::Dynamics d = wb::mesh_dynamics(scene);
   const wb::MeshState rest = wb::rest_state(scene);
-  const std::pair<sim::Integrator, wb::Method> methods[] = {
-      {sim::Integrator::symplectic_euler, {"symplectic Euler", wb::symplectic_euler_step, 1}},
-      {sim::Integrator::rk4, {"RK4", wb::rk4_step, 4}}};
+  const std::pair<wb::Integrator, wb::Method> methods[] = {
+      {wb::Integrator::symplectic_euler, {"symplectic Euler", wb::symplectic_euler_step, 1}},
+      {wb::Integrator::rk4, {"RK4", wb::rk4_step, 4}}};
   for (const auto& [I, method] : methods) {
     const wb::State end = wb::integrate(method, d, wb::State(rest.q, rest.v), scene.dt, 300);
-    sim::Simulator s(sim::SceneDesc(scene, I));
+    sim::Simulator s(sim::Setup(wb::with_integrator(scene, I)));
     s.run(300);
     EXPECT_LT(max_diff(s.q(), end.q), 1e-10) << method.name;
     EXPECT_LT(max_diff(s.v(), end.v), 1e-10) << method.name;
@@ -124,7 +124,7 @@ TEST(FastPath, ZeroRestLengthClothMatchesTheGivenChapter7Driver) {
   const wb::Scene scene(cloth, wb::top_corners(7, 6), g, 1.0 / 30);
   wb::Simulation reference(scene);
   const auto frames = reference.run(wb::rest_state(scene), 30, 30);
-  sim::Simulator s(sim::SceneDesc(scene, sim::Integrator::linearly_implicit));
+  sim::Simulator s(scene);
   ASSERT_NE(s.stages().find("constant matrix"), std::string::npos) << s.stages();
   s.run(30);
   EXPECT_LT(max_diff(s.q(), frames.back().q), 1e-10);
@@ -135,14 +135,14 @@ TEST(FastPath, EverySolverAndSkipGivesTheSameStates) {
   // the pattern rebuilt every step (the generic path) and CG to 1e-13 against LDL^T
   const wb::Mesh cloth = small_cloth();
   const Eigen::VectorXi pins = wb::top_corners(7, 6);
-  sim::Simulator fast = make(cloth, pins, 1.0 / 60, sim::Integrator::linearly_implicit);
+  sim::Simulator fast = make(cloth, pins, 1.0 / 60, wb::Integrator::linearly_implicit);
   fast.run(30);
   using P = sim::PreconditionedCG::Preconditioner;
   for (bool pattern : {true, false})
     for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg, sim::Solver::automatic})
       for (P pre : {P::block_jacobi, P::jacobi, P::multigrid}) {
         if (solver == sim::Solver::ldlt && pre != P::block_jacobi) continue;
-        sim::SceneDesc d(cloth, pins, g, 1.0 / 60, sim::Integrator::linearly_implicit);
+        sim::Setup d(cloth, pins, g, 1.0 / 60, wb::Integrator::linearly_implicit);
         d.solver = solver;
         d.preconditioner = pre;
         d.cg_tolerance = 1e-13;
@@ -200,7 +200,7 @@ TEST(FastPath, ProjectedHessianMatchesADenseOracle) {
   }
   ASSERT_GT(compressed, 0) << "the oracle's scene should compress some springs";
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg}) {
-    sim::SceneDesc d(cloth, pins, g, dt, sim::Integrator::linearly_implicit);
+    sim::Setup d(cloth, pins, g, dt, wb::Integrator::linearly_implicit);
     d.hessian = sim::Hessian::projected;
     d.solver = solver;
     d.cg_tolerance = 1e-13;
@@ -228,7 +228,7 @@ TEST(FastPath, ImplicitDampingMatchesADenseSolve) {
     v = P.transpose() * A.partialPivLu().solve(P * (M * v + dt * f));
     q += dt * v;
   }
-  sim::SceneDesc d(chain, pins, g, dt, sim::Integrator::linearly_implicit);
+  sim::Setup d(chain, pins, g, dt, wb::Integrator::linearly_implicit);
   d.damping = alpha;
   sim::Simulator s(d);
   s.run(50);
@@ -254,14 +254,14 @@ TEST(FastPath, ExplicitIntegratorsMatchChapters3And4) {
   const VectorXd q0 = wb::flatten(chain.X);
   for (double alpha : {0.0, 2.5}) {
     const wb::Dynamics d = chapter_dynamics(chain, pins, alpha);
-    const std::pair<sim::Integrator, wb::Step> pairs[] = {
-        {sim::Integrator::forward_euler, wb::forward_euler_step},
-        {sim::Integrator::symplectic_euler, wb::symplectic_euler_step},
-        {sim::Integrator::heun, wb::heun_step},
-        {sim::Integrator::rk4, wb::rk4_step}};
+    const std::pair<wb::Integrator, wb::Step> pairs[] = {
+        {wb::Integrator::forward_euler, wb::forward_euler_step},
+        {wb::Integrator::symplectic_euler, wb::symplectic_euler_step},
+        {wb::Integrator::heun, wb::heun_step},
+        {wb::Integrator::rk4, wb::rk4_step}};
     for (const auto& [I, step] : pairs) {
       const wb::State ref = wb::integrate({sim::name(I), step, 4}, d, wb::State(q0, VectorXd::Zero(q0.size())), dt, 300);
-      sim::SceneDesc desc(chain, pins, g, dt, I);
+      sim::Setup desc(chain, pins, g, dt, I);
       desc.damping = alpha;
       sim::Simulator s(desc);
       s.run(300);
@@ -321,7 +321,7 @@ TEST(FastPath, FusedRk4PassesMatchTheRk4WithVelocityStages) {
       wb::Mesh cloth = small_cloth();
       if (linear) cloth.l0.setZero();
       const Eigen::Vector3d gv = gravity ? g : Eigen::Vector3d::Zero();
-      sim::SceneDesc d(cloth, pins, gv, 2e-3, sim::Integrator::rk4);
+      sim::Setup d(cloth, pins, gv, 2e-3, wb::Integrator::rk4);
       sim::Simulator fused(d);
       d.skips.zero_damping = false;
       sim::Simulator staged(d);
@@ -345,7 +345,7 @@ TEST(FastPath, LinearSceneFactorisedOnceMatchesEveryStepAndChapter7) {
   const Eigen::VectorXi pins = wb::top_corners(7, 6);
   const wb::MeshState ref = chapter7_steps(cloth, pins, 1.0 / 30, 50);
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg}) {
-    sim::SceneDesc d(cloth, pins, g, 1.0 / 30, sim::Integrator::linearly_implicit);
+    sim::Setup d(cloth, pins, g, 1.0 / 30, wb::Integrator::linearly_implicit);
     d.solver = solver;
     d.cg_tolerance = 1e-14;
     sim::Simulator once(d);
@@ -381,15 +381,15 @@ TEST(FastPath, StepMatricesOfTheSpringMatchTheChapters) {
     return Eigen::Vector2d(s.q[0], s.v[0]);
   };
   const double amplitude = std::hypot(y0.q, y0.v / w);
-  EXPECT_LT((mapped(sim::step_matrix(sim::Integrator::rk4, o, h)) - integrated(wb::rk4_step)).norm(), 1e-13 * amplitude * w);
-  EXPECT_LT((mapped(sim::step_matrix(sim::Integrator::heun, o, h)) - integrated(wb::heun_step)).norm(), 1e-13 * amplitude * w);
-  EXPECT_LT((mapped(sim::step_matrix(sim::Integrator::symplectic_euler, o, h)) -
+  EXPECT_LT((mapped(sim::step_matrix(wb::Integrator::rk4, o, h)) - integrated(wb::rk4_step)).norm(), 1e-13 * amplitude * w);
+  EXPECT_LT((mapped(sim::step_matrix(wb::Integrator::heun, o, h)) - integrated(wb::heun_step)).norm(), 1e-13 * amplitude * w);
+  EXPECT_LT((mapped(sim::step_matrix(wb::Integrator::symplectic_euler, o, h)) -
              integrated(wb::symplectic_euler_step)).norm(), 1e-13 * amplitude * w);
-  EXPECT_LT((mapped(sim::step_matrix(sim::Integrator::forward_euler, o, h)) -
+  EXPECT_LT((mapped(sim::step_matrix(wb::Integrator::forward_euler, o, h)) -
              integrated(wb::forward_euler_step)).norm(), 1e-13 * amplitude * w * 10);  // it grows 10x
   wb::State1D be = y0, exact = y0;
   for (long n = 0; n < N; ++n) be = wb::backward_euler_1d(spring, be, h), exact = wb::exact_solution(spring, exact, h);
-  EXPECT_LT((mapped(sim::step_matrix(sim::Integrator::linearly_implicit, o, h)) - Eigen::Vector2d(be.q, be.v)).norm(), 1e-13);
+  EXPECT_LT((mapped(sim::step_matrix(wb::Integrator::linearly_implicit, o, h)) - Eigen::Vector2d(be.q, be.v)).norm(), 1e-13);
   const wb::State1D at_T = wb::exact_solution(spring, y0, h * N);
   EXPECT_LT((mapped(sim::exact_propagator(w, h)) - Eigen::Vector2d(at_T.q, at_T.v)).norm(), 1e-13 * amplitude * w);
   // the scalar RK4 loop (Runge-Kutta-Nystrom form) is chapter 4's RK4 too
@@ -438,10 +438,10 @@ TEST(FastPath, MultigridPreconditionerIsSymmetricPositiveDefinite) {
 
 TEST(FastPath, StagesSayWhatIsSkipped) {
   const wb::Mesh cloth = small_cloth();
-  sim::Simulator explicit_sim = make(cloth, Eigen::VectorXi(0), 1e-3, sim::Integrator::rk4);
+  sim::Simulator explicit_sim = make(cloth, Eigen::VectorXi(0), 1e-3, wb::Integrator::rk4);
   EXPECT_NE(explicit_sim.stages().find("no stiffness assembly"), std::string::npos) << explicit_sim.stages();
   EXPECT_NE(explicit_sim.stages().find("no velocity stages"), std::string::npos);
-  sim::SceneDesc d(cloth, Eigen::VectorXi(0), Eigen::Vector3d::Zero(), 1e-3, sim::Integrator::linearly_implicit);
+  sim::Setup d(cloth, Eigen::VectorXi(0), Eigen::Vector3d::Zero(), 1e-3, wb::Integrator::linearly_implicit);
   d.solver = sim::Solver::cg;
   sim::Simulator implicit_sim(d);
   EXPECT_NE(implicit_sim.stages().find("no gravity term"), std::string::npos) << implicit_sim.stages();
@@ -449,13 +449,15 @@ TEST(FastPath, StagesSayWhatIsSkipped) {
   EXPECT_NE(implicit_sim.stages().find("built once"), std::string::npos);
 }
 
-TEST(FastPath, CgRefusesAnIndefiniteMatrixAndAutomaticFallsBackToLdlt) {
+TEST(FastPath, EverySolverRefusesAnIndefiniteMatrixBeforeTheStep) {
   // A crumpled, very stiff cloth: the exact Hessians of its compressed springs make
-  // M - dt^2 K indefinite.
+  // M - dt^2 K indefinite. CG fails on it; LDL^T (and automatic, whose trial starts with it)
+  // factorises it, and the signs of D stop the step before it is taken (wb::IndefiniteStep,
+  // chapter 7's check), so the state is left as it was.
   const wb::Mesh cloth = wb::grid_cloth(8, 8, 1.0, 1.0, {1e5, 1e4, 0.0}, 0.1);
   VectorXd q = wb::flatten(cloth.X);
   for (Eigen::Index i = 0; i < q.size(); ++i) q[i] *= 0.97;  // every spring 3% short
-  sim::SceneDesc d(cloth, Eigen::VectorXi(0), g, 1.0 / 30, sim::Integrator::linearly_implicit);
+  sim::Setup d(cloth, Eigen::VectorXi(0), g, 1.0 / 30, wb::Integrator::linearly_implicit);
   d.solver = sim::Solver::cg;
   sim::Simulator cg(d);
   cg.set_state(q, VectorXd::Zero(q.size()));
@@ -465,26 +467,38 @@ TEST(FastPath, CgRefusesAnIndefiniteMatrixAndAutomaticFallsBackToLdlt) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
   }
-  // automatic: 3 trial steps with LDL^T, then CG meets the crumpled state again and fails, so
-  // the step is taken with LDL^T and CG is never chosen
-  d.solver = sim::Solver::automatic;
-  sim::Simulator automatic(d);
-  automatic.set_state(q, VectorXd::Zero(q.size()));
-  automatic.run(3);
-  automatic.set_state(q, VectorXd::Zero(q.size()));
-  automatic.run(8);
-  EXPECT_EQ(automatic.solver_in_use(), sim::Solver::ldlt);
-  d.solver = sim::Solver::ldlt;
-  sim::Simulator ldlt(d);
-  ldlt.set_state(q, VectorXd::Zero(q.size()));
-  ldlt.run(8);
-  EXPECT_LT(max_diff(automatic.q(), ldlt.q()), 1e-10);
+  for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::automatic}) {
+    d.solver = solver;
+    sim::Simulator s(d);
+    s.set_state(q, VectorXd::Zero(q.size()));
+    try {
+      s.step();
+      ADD_FAILURE() << sim::name(solver) << ": a step on an indefinite M - dt^2 K was taken";
+    } catch (const wb::IndefiniteStep& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.step(), 1) << what;
+      EXPECT_GT(e.pivots().negative, 0) << what;
+      EXPECT_LT(e.pivots().smallest, 0) << what;
+      for (const char* words : {"stopped before step 1", "M - dt^2 K is indefinite", "smaller dt", "projected"})
+        EXPECT_NE(what.find(words), std::string::npos) << sim::name(solver) << ": no \"" << words << "\" in: " << what;
+    }
+    EXPECT_EQ(s.steps_taken(), 0) << sim::name(solver);
+    EXPECT_EQ(max_diff(s.q(), q), 0.0) << sim::name(solver) << ": the state changed";
+  }
+  // The same crumpled cloth with the projected Hessian steps on every solver.
+  d.hessian = sim::Hessian::projected;
+  for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg, sim::Solver::automatic}) {
+    d.solver = solver;
+    sim::Simulator s(d);
+    s.set_state(q, VectorXd::Zero(q.size()));
+    EXPECT_NO_THROW(s.run(10)) << sim::name(solver);
+  }
 }
 
 TEST(Simulator, RejectsBadScenesWithClearErrors) {
   const wb::Mesh mesh = wb::chain(4, 0.1, 10.0, 0.01);
   const auto rejects = [&](const std::string& what, auto&& spoil, const std::string& words) {
-    sim::SceneDesc d(mesh, Eigen::VectorXi::Constant(1, 0), g, 0.01, sim::Integrator::linearly_implicit);
+    sim::Setup d(mesh, Eigen::VectorXi::Constant(1, 0), g, 0.01, wb::Integrator::linearly_implicit);
     spoil(d);
     try {
       sim::Simulator s(d);
@@ -493,17 +507,15 @@ TEST(Simulator, RejectsBadScenesWithClearErrors) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << what << ": " << e.what();
     }
   };
-  rejects("a negative mass", [](sim::SceneDesc& d) { d.m[2] = -0.01; }, "mass");
-  rejects("a spring end out of range", [](sim::SceneDesc& d) { d.springs.b[1] = 9; }, "spring end b");
-  rejects("a spring from a vertex to itself", [](sim::SceneDesc& d) { d.springs.b[1] = d.springs.a[1]; },
+  rejects("a negative mass", [](sim::Setup& d) { d.mesh.m[2] = -0.01; }, "mass");
+  rejects("a spring end out of range", [](sim::Setup& d) { d.mesh.E(1, 1) = 9; }, "vertex b must be an index");
+  rejects("a spring from a vertex to itself", [](sim::Setup& d) { d.mesh.E(1, 1) = d.mesh.E(1, 0); },
           "to itself");
-  rejects("a spring listed twice", [](sim::SceneDesc& d) {
-    d.springs.a.push_back(d.springs.b[0]), d.springs.b.push_back(d.springs.a[0]);
-    d.springs.l0.push_back(0.1), d.springs.k.push_back(10.0);
-  }, "listed twice");
-  rejects("dt = 0", [](sim::SceneDesc& d) { d.dt = 0; }, "time step");
-  rejects("negative damping", [](sim::SceneDesc& d) { d.damping = -1; }, "damping");
-  rejects("a pin out of range", [](sim::SceneDesc& d) { d.pinned[0] = 4; }, "pin");
+  rejects("a spring listed twice", [](sim::Setup& d) { d.mesh.E.row(1) << d.mesh.E(0, 1), d.mesh.E(0, 0); },
+          "listed twice");
+  rejects("dt = 0", [](sim::Setup& d) { d.dt = 0; }, "time step");
+  rejects("negative damping", [](sim::Setup& d) { d.damping = -1; }, "damping");
+  rejects("a pin out of range", [](sim::Setup& d) { d.pinned[0] = 4; }, "pin");
 }
 
 }  // namespace

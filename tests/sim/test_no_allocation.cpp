@@ -45,17 +45,17 @@ long allocations_in(sim::Simulator& s, int steps) {
   return allocations;
 }
 
-sim::SceneDesc cloth(sim::Integrator I, bool pins, double dt) {
+sim::Setup cloth(wb::Integrator I, bool pins, double dt) {
   const int N = 16;  // 762 unknowns: Eigen's factorisation keeps its scratch on the stack
-  return sim::SceneDesc(wb::grid_cloth(N, N, 1.0, 1.0, {500.0, 50.0, 0.0}, 0.5),
+  return sim::Setup(wb::grid_cloth(N, N, 1.0, 1.0, {500.0, 50.0, 0.0}, 0.5),
                         pins ? wb::top_corners(N, N) : Eigen::VectorXi(0), Eigen::Vector3d(0, 0, -9.81), dt, I);
 }
 
 TEST(NoAllocation, ExplicitIntegrators) {
-  for (sim::Integrator I : {sim::Integrator::forward_euler, sim::Integrator::symplectic_euler,
-                            sim::Integrator::heun, sim::Integrator::rk4})
+  for (wb::Integrator I : {wb::Integrator::forward_euler, wb::Integrator::symplectic_euler,
+                            wb::Integrator::heun, wb::Integrator::rk4})
     for (double damping : {0.0, 0.5}) {
-      sim::SceneDesc d = cloth(I, true, 1e-4);
+      sim::Setup d = cloth(I, true, 1e-4);
       d.damping = damping;
       sim::Simulator s(d);
       EXPECT_EQ(allocations_in(s, 20), 0) << sim::name(I) << ", damping " << damping;
@@ -67,7 +67,7 @@ TEST(NoAllocation, ImplicitStepWithLdltAndCg) {
   for (sim::Solver solver : {sim::Solver::ldlt, sim::Solver::cg})
     for (P pre : {P::block_jacobi, P::multigrid})
       for (bool pins : {true, false}) {
-        sim::SceneDesc d = cloth(sim::Integrator::linearly_implicit, pins, 1.0 / 60);
+        sim::Setup d = cloth(wb::Integrator::linearly_implicit, pins, 1.0 / 60);
         d.solver = solver;
         d.preconditioner = pre;
         d.hessian = sim::Hessian::projected;
@@ -78,12 +78,12 @@ TEST(NoAllocation, ImplicitStepWithLdltAndCg) {
 }
 
 TEST(NoAllocation, LinearSceneAndEnergySafeguard) {
-  sim::SceneDesc linear = cloth(sim::Integrator::linearly_implicit, true, 1.0 / 60);
-  linear.springs.l0.assign(linear.springs.l0.size(), 0.0);
+  sim::Setup linear = cloth(wb::Integrator::linearly_implicit, true, 1.0 / 60);
+  linear.mesh.l0.setZero();
   sim::Simulator a(linear);
   EXPECT_EQ(allocations_in(a, 10), 0) << "linear scene, factorised once";
-  sim::SceneDesc stiff = cloth(sim::Integrator::linearly_implicit, true, 1.0 / 30);
-  stiff.springs.k.assign(stiff.springs.k.size(), 1e6);
+  sim::Setup stiff = cloth(wb::Integrator::linearly_implicit, true, 1.0 / 30);
+  stiff.mesh.k.setConstant(1e6);
   stiff.hessian = sim::Hessian::projected;
   stiff.max_newton_iterations = 10;
   sim::Simulator b(stiff);
@@ -92,7 +92,7 @@ TEST(NoAllocation, LinearSceneAndEnergySafeguard) {
 }
 
 TEST(NoAllocation, TheCounterCountsThePatternRebuiltEveryStep) {
-  sim::SceneDesc d = cloth(sim::Integrator::linearly_implicit, true, 1.0 / 60);
+  sim::Setup d = cloth(wb::Integrator::linearly_implicit, true, 1.0 / 60);
   d.skips.pattern = false;
   sim::Simulator s(d);
   EXPECT_GT(allocations_in(s, 3), 0) << "the generic path builds triplets: the counter must see them";
@@ -100,7 +100,7 @@ TEST(NoAllocation, TheCounterCountsThePatternRebuiltEveryStep) {
 
 TEST(NoAllocation, AdaptivePairs) {
   for (const sim::EmbeddedPair& pair : {sim::dormand_prince_54(), sim::prince_dormand_87()}) {
-    sim::SceneDesc d = cloth(sim::Integrator::rk4, true, 1e-3);
+    sim::Setup d = cloth(wb::Integrator::rk4, true, 1e-3);
     sim::AdaptiveNystrom a(d, pair, 1e-6);
     const Eigen::VectorXd q0 = a.q(), v0 = a.v();
     a.advance(0.01);  // warm-up

@@ -137,8 +137,8 @@ class StiffCloth : public ::testing::TestWithParam<double> {};
 TEST_P(StiffCloth, LinearlyImplicitStepStaysFiniteAndBelowTheStartEnergy) {
   const double k = GetParam();
   const int N = 32;
-  sim::SceneDesc d(wb::grid_cloth(N, N, 1.0, 1.0, {k, k / 10, 0.0}, 1.0), wb::top_corners(N, N),
-                   Eigen::Vector3d(0, 0, -9.81), 1.0 / 30, sim::Integrator::linearly_implicit);
+  sim::Setup d(wb::grid_cloth(N, N, 1.0, 1.0, {k, k / 10, 0.0}, 1.0), wb::top_corners(N, N),
+                   Eigen::Vector3d(0, 0, -9.81), 1.0 / 30, wb::Integrator::linearly_implicit);
   d.hessian = sim::Hessian::projected;
   d.max_newton_iterations = 20;
   sim::Simulator s(d);
@@ -163,10 +163,10 @@ INSTANTIATE_TEST_SUITE_P(KFrom1e2To1e8, StiffCloth, ::testing::Values(1e2, 1e3, 
 // and the stable-dt bound, never a crash.
 TEST(Stability, ExplicitMethodsOnTheStiffClothReportDivergence) {
   const int N = 32;
-  const sim::Integrator methods[] = {sim::Integrator::forward_euler, sim::Integrator::symplectic_euler,
-                                     sim::Integrator::heun, sim::Integrator::rk4};
-  for (sim::Integrator I : methods) {
-    sim::SceneDesc d(wb::grid_cloth(N, N, 1.0, 1.0, {1e4, 1e3, 0.0}, 1.0), wb::top_corners(N, N),
+  const wb::Integrator methods[] = {wb::Integrator::forward_euler, wb::Integrator::symplectic_euler,
+                                     wb::Integrator::heun, wb::Integrator::rk4};
+  for (wb::Integrator I : methods) {
+    sim::Setup d(wb::grid_cloth(N, N, 1.0, 1.0, {1e4, 1e3, 0.0}, 1.0), wb::top_corners(N, N),
                      Eigen::Vector3d(0, 0, -9.81), 1.0 / 30, I);
     sim::Simulator s(d);
     try {
@@ -178,12 +178,12 @@ TEST(Stability, ExplicitMethodsOnTheStiffClothReportDivergence) {
       EXPECT_LT(e.step(), 1000);
       EXPECT_NE(what.find(sim::name(I)), std::string::npos) << what;
       const double bound = e.stable_dt_bound();
-      if (I == sim::Integrator::forward_euler || I == sim::Integrator::heun) {
+      if (I == wb::Integrator::forward_euler || I == wb::Integrator::heun) {
         EXPECT_EQ(bound, 0.0) << "undamped: unstable at every dt";
       } else {
         // omega_max^2 <= max over vertices of (sum of |K| row blocks) / m: a Gershgorin bound
         const double m = 1.0 / (N * N), omega_bound = std::sqrt(4 * (2 * 1e4 + 2 * 1e3) / m);
-        const double theory = (I == sim::Integrator::rk4 ? 2 * std::sqrt(2.0) : 2.0) / omega_bound;
+        const double theory = (I == wb::Integrator::rk4 ? 2 * std::sqrt(2.0) : 2.0) / omega_bound;
         EXPECT_GE(bound, theory * 0.999) << sim::name(I);
         EXPECT_LT(bound, 1.0 / 30) << sim::name(I) << ": the bound must explain the failure";
       }
@@ -199,15 +199,15 @@ TEST(Stability, ExplicitMethodsOnTheStiffClothReportDivergence) {
 // few hundred steps, even where the chain's nonlinearity later saturates it).
 TEST(Stability, LargestStableStepOfAChainMatchesTheLinearTheory) {
   for (double k : {30.0, 3000.0}) {
-    for (sim::Integrator I : {sim::Integrator::symplectic_euler, sim::Integrator::rk4}) {
-      sim::SceneDesc d(wb::chain(12, 0.1, k, 0.02), Eigen::VectorXi::Constant(1, 0), Eigen::Vector3d::Zero(),
+    for (wb::Integrator I : {wb::Integrator::symplectic_euler, wb::Integrator::rk4}) {
+      sim::Setup d(wb::chain(12, 0.1, k, 0.02), Eigen::VectorXi::Constant(1, 0), Eigen::Vector3d::Zero(),
                        1e-3, I);
       const sim::Simulator probe(d);
       const double theory = probe.stable_dt_bound();
       VectorXd q0 = probe.q();
       for (Eigen::Index i = 3; i < q0.size(); ++i) q0[i] += 1e-4 * std::sin(1.9 * static_cast<double>(i));
       const auto stable = [&](double dt) {
-        sim::SceneDesc e = d;
+        sim::Setup e = d;
         e.dt = dt;
         sim::Simulator s(e);
         s.set_state(q0, VectorXd::Zero(q0.size()));

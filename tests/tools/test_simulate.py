@@ -26,7 +26,7 @@ BAD = {
     "negative_mass": ["mass.per_vertex: -0.01 is less than or equal to the minimum of 0", "> 0"],
     "malformed_obj": ["mesh.file", "malformed.obj", "vertex 7"],
     "diverging": ["diverged at step", "stable step bound", "What to change", "linearly_implicit"],
-    "stiff_cloth_exact": ["gained energy", "indefinite", '"hessian": "projected"'],
+    "stiff_cloth_exact": ["stopped before step", "is indefinite", "smallest", '"hessian": "projected"'],
 }
 
 

@@ -32,7 +32,8 @@ class NotImplemented : public std::logic_error {
 };
 
 /// A simulation whose state became non-finite or grew past a bound. It says at which step it
-/// happened and, where the caller knows one, the largest stable time step.
+/// happened and, where the caller knows one, the largest stable time step (0: none is stable,
+/// as for forward Euler without damping; infinity: no bound is known).
 class Diverged : public std::runtime_error {
  public:
   Diverged(const std::string& method, long step, double dt, double stable_dt_bound);

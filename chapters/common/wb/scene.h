@@ -1,6 +1,8 @@
 // A mass-spring scene (chapters 6-7): a mesh, the vertices pinned in place, gravity, the time
-// step, mass-proportional damping and the spring Hessian of the implicit step. Constructing
-// one checks every parameter. Given code.
+// step, mass-proportional damping, the integrator and the spring Hessian of the implicit step.
+// Constructing one checks every parameter. It is the one scene of the workbook: chapter 7's
+// driver (the chapters' functions), the fast engine (sim/), the demo, the figures, the
+// benchmarks and `./workbook simulate` all take it. Given code.
 #pragma once
 
 #include "wb/mesh.h"
@@ -21,6 +23,13 @@ enum class Hessian {
   projected,  ///< 1 - l0/l clamped at 0: -K positive semi-definite, M - dt^2 K positive definite
 };
 
+/// The time integrators a scene can name (chapters 3, 4 and 6). Backward Euler (chapter 3's
+/// dense solve) is not among them: its mesh version is the linearly-implicit step.
+enum class Integrator { forward_euler, symplectic_euler, heun, rk4, linearly_implicit };
+/// "forward Euler", "symplectic Euler", "Heun", "RK4", "linearly-implicit Euler"
+const char* name(Integrator integrator);
+bool is_explicit(Integrator integrator);
+
 struct Scene {
   Mesh mesh;                 ///< checked with validate_mesh
   Eigen::VectorXi pinned;    ///< vertex indices held in place (may be empty), checked
@@ -28,9 +37,27 @@ struct Scene {
   double dt;                 ///< time step, > 0
   double damping = 0;        ///< alpha >= 0 of the mass-proportional damping f_d = -alpha M v
   Hessian hessian = Hessian::exact;  ///< the spring Hessian of the implicit step's K
+  Integrator integrator = Integrator::linearly_implicit;  ///< how a step is taken
 
   Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
         double damping_ = 0, Hessian hessian_ = Hessian::exact);
+  /// The same scene, undamped, stepped by `integrator_`.
+  Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
+        Integrator integrator_);
+};
+
+/// Throws std::invalid_argument naming the first problem of a scene (its fields are public, so
+/// a driver checks again what it is given): validate_mesh, validate_pins, g finite, dt > 0,
+/// damping >= 0.
+void validate_scene(const Scene& scene);
+
+/// `scene`, stepped by `integrator`.
+Scene with_integrator(Scene scene, Integrator integrator);
+
+/// The energies of a scene's state: kinetic T = 1/2 v^T M v, the springs' and gravity's.
+struct MeshEnergy {
+  double T = 0, V_springs = 0, V_gravity = 0;
+  double total() const { return T + V_springs + V_gravity; }
 };
 
 /// A zero-rest-length spring from vertex i to a point x* fixed in space, of stiffness k: a hand

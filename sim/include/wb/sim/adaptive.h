@@ -54,7 +54,7 @@ class AdaptiveNystrom {
   /// Throws std::invalid_argument for a scene the Simulator refuses, a damped scene (the
   /// Nystrom form needs a force that does not depend on v), a pair that is not explicit, or
   /// tolerance <= 0.
-  AdaptiveNystrom(const SceneDesc& scene, EmbeddedPair pair, double tolerance);
+  AdaptiveNystrom(const Scene& scene, EmbeddedPair pair, double tolerance);
 
   /// Sets the state (3n each, finite); pinned velocities are set to 0. Resets the step size.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
@@ -74,7 +74,8 @@ class AdaptiveNystrom {
   std::string name() const { return pair_.name; }
 
  private:
-  SceneDesc scene_;
+  Scene scene_;
+  SpringSet springs_;  // the mesh's springs as arrays
   EmbeddedPair pair_;
   double tol_;
   Eigen::MatrixXd A2t_;                 // (A^2)^T: column i holds stage i's position weights

@@ -29,6 +29,7 @@
 #include "wb/scene.h"
 #include "wb/sim/sparse_system.h"
 #include "wb/sim/springs.h"
+#include "wb/step_check.h"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -40,10 +41,10 @@
 
 namespace wb::sim {
 
-enum class Integrator { forward_euler, symplectic_euler, heun, rk4, linearly_implicit };
-/// "forward Euler", "symplectic Euler", "Heun", "RK4", "linearly-implicit Euler"
-const char* name(Integrator integrator);
-bool is_explicit(Integrator integrator);
+/// The scene (wb/scene.h) names the integrator: the one list of the workbook.
+using wb::Integrator;
+using wb::is_explicit;
+using wb::name;
 
 /// The linear solver of the implicit step. automatic: the first 9 steps time LDL^T, CG with
 /// the scene's preconditioner and CG with the other one (block-Jacobi or multigrid), 3 steps
@@ -62,22 +63,17 @@ struct Skips {
   static Skips none() { return {false, false, false, false, false, false}; }
 };
 
-struct SceneDesc {
-  SpringSet springs;
-  Eigen::VectorXd m;           ///< #V vertex masses, > 0
-  Eigen::MatrixXd X;           ///< #V x 3 initial positions (at rest: the mesh's X)
-  Eigen::VectorXi pinned;      ///< pinned vertices (held where X puts them)
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();
-  double damping = 0;          ///< alpha >= 0 in f_d = -alpha M v
-  double dt = 0.01;
-  Integrator integrator = Integrator::linearly_implicit;
+/// A scene (wb/scene.h: mesh, pins, gravity, damping, dt, integrator, Hessian: the one scene
+/// type of the workbook) and how the fast engine runs it: the solver and its settings, the
+/// skips, the energy safeguard, the divergence bound. The scene's fields are the Scene's; the
+/// engine adds only its own.
+struct Setup : Scene {
   Solver solver = Solver::ldlt;
   double cg_tolerance = 1e-8;  ///< relative residual |b - A x| <= tol |b|
   int cg_max_iterations = 20000;
   /// CG's preconditioner: block-Jacobi, Jacobi, or aggregation multigrid (multigrid.h: its
   /// iterations hardly grow with the mesh, which makes it the fastest on large cloths).
   PreconditionedCG::Preconditioner preconditioner = PreconditionedCG::Preconditioner::block_jacobi;
-  Hessian hessian = Hessian::exact;
   Skips skips;
   /// The linearly-implicit step is the first Newton iteration of backward Euler (from
   /// q+ = q). With max_newton_iterations > 1 (LDLT only), a step that raised the total energy
@@ -89,15 +85,13 @@ struct SceneDesc {
   bool time_phases = false;    ///< accumulate PhaseTimes (costs two clock reads per phase)
   double energy_growth = 1e12; ///< diverged when T > energy_growth * max(|E(start)|, 1)
 
-  SceneDesc() = default;
-  /// A mesh at rest with the given pins, gravity and step.
-  SceneDesc(const Mesh& mesh, const Eigen::VectorXi& pinned, const Eigen::Vector3d& g, double dt,
-            Integrator integrator);
-  /// Chapter 7's scene (wb/scene.h): its mesh, pins, gravity, dt, damping and Hessian.
-  SceneDesc(const Scene& scene, Integrator integrator);
+  using Scene::Scene;
+  /// A scene run with the engine's defaults.
+  Setup(const Scene& scene) : Scene(scene) {}  // NOLINT: a Scene is a Setup with defaults
 };
 
-/// Seconds spent per phase, summed over steps (when SceneDesc::time_phases).
+
+/// Seconds spent per phase, summed over steps (when Setup::time_phases).
 struct PhaseTimes {
   double assembly = 0;       ///< forces and matrix values (and, without the pattern skip, the pattern)
   double factorisation = 0;  ///< LDL^T numeric factorisation (CG: the block-Jacobi inverses)
@@ -107,20 +101,19 @@ struct PhaseTimes {
   long newton = 0;           ///< extra Newton iterations of the energy safeguard, summed
 };
 
-struct Energy {
-  double T = 0, V_springs = 0, V_gravity = 0;
-  double total() const { return T + V_springs + V_gravity; }
-};
-
 class Simulator {
  public:
-  explicit Simulator(SceneDesc scene);
+  /// Starts at rest (the mesh's X, v = 0). Throws std::invalid_argument for a scene
+  /// validate_scene refuses and for settings out of range.
+  explicit Simulator(Setup setup);
   ~Simulator();
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
 
   /// One step. Throws wb::Diverged(method, step, dt, stable_dt_bound()) when the state is no
-  /// longer finite or the kinetic energy passes energy_growth * max(|E(start)|, 1).
+  /// longer finite or the kinetic energy passes energy_growth * max(|E(start)|, 1), and
+  /// wb::IndefiniteStep (before the step, the state unchanged) when the LDLT solver's step
+  /// matrix is not positive definite (the exact Hessian on compressed springs).
   void step();
   void run(long steps);
 
@@ -128,7 +121,7 @@ class Simulator {
   const Eigen::VectorXd& v() const { return v_; }
   /// Sets the state (3n each); the velocities of pinned vertices are set to 0.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
-  Energy energy() const;
+  MeshEnergy energy() const;
 
   /// The anchors the next steps include (replacing the previous ones; {} removes them): each
   /// adds k (x* - x_i) to f and, in the implicit step, -k I to K at (i, i), i.e. dt^2 k I to
@@ -149,7 +142,7 @@ class Simulator {
 
   /// Which stages this scene built and which it skips, one per line.
   std::string stages() const;
-  const SceneDesc& scene() const { return scene_; }
+  const Setup& scene() const { return scene_; }
   const PhaseTimes& times() const { return times_; }
   void reset_times() { times_ = PhaseTimes{}; }
   Solver solver_in_use() const { return solver_; }
@@ -158,11 +151,12 @@ class Simulator {
   /// Relative residual |b - A x| / |b| of the last implicit solve.
   double last_residual() const;
   long steps_taken() const { return steps_; }
-  int vertices() const { return static_cast<int>(scene_.m.size()); }
+  int vertices() const { return static_cast<int>(scene_.mesh.vertices()); }
 
  private:
   struct Implicit;
-  SceneDesc scene_;
+  Setup scene_;
+  SpringSet springs_;  // the mesh's springs as arrays, the kernels' layout
   Eigen::VectorXd q_, v_, q_start_;
   Eigen::VectorXd m3_, w3_, g3_, mg3_;  // per dof: mass, inverse mass (0 at pinned), g and m g (0 at pinned)
   Eigen::VectorXd a1_, a2_, a3_, a4_, qt_, vt_, f_;
@@ -180,6 +174,8 @@ class Simulator {
   double explicit_step();      // returns T after the step
   double rk4_nystrom_step();   // RK4 without velocity stages, fused passes; returns T
   void implicit_step();
+  /// Throws wb::IndefiniteStep unless the step matrix's LDL^T (its pivots D) is positive definite.
+  void check_pivots(bool factorised, const Eigen::VectorXd& D) const;
   double kinetic() const;      // T = 1/2 v^T M v
   void check_divergence(double T);
   void newton_safeguard(double energy_before);
@@ -191,10 +187,11 @@ class Simulator {
 /// never moves) and g (gravity, 0 at a pinned vertex). Validates the scene (std::invalid_argument).
 struct CoordinateMasses {
   Eigen::VectorXd m, w, g;
-  explicit CoordinateMasses(const SceneDesc& scene);
+  explicit CoordinateMasses(const Setup& setup);
 };
 
 /// Energies of a state of a scene: T = 1/2 v^T M v, springs, gravity -sum m_i g.x_i.
-Energy energy(const SceneDesc& scene, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+MeshEnergy energy(const Scene& scene, const SpringSet& springs, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& v);
 
 }  // namespace wb::sim
