@@ -2,9 +2,9 @@
 //   simulate()           the build's engine: the fast one (sim/, wb::sim::Simulator) in the
 //                        reference program, the chapters' textbook path in the student's
 //                        (engine_fast.cpp, engine_student.cpp: each program links one of them)
-//   simulate_textbook()  the chapters' functions through their given drivers: chapter 7's
-//                        wb::Simulation for the linearly-implicit step, chapter 3's wb::integrate
-//                        with wb::mesh_dynamics for the steps of chapters 3 and 4
+//   simulate_textbook()  the chapters' functions through chapter 7's given driver
+//                        wb::Simulation (every integrator the scene can name), and chapter 3's
+//                        dense backward Euler through wb::integrate
 #pragma once
 
 #include "progress.h"

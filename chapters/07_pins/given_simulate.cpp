@@ -1,7 +1,12 @@
 // Given driver (not an exercise): see simulate.h.
 #include "simulate.h"
 
+#include "euler.h"
+#include "runge_kutta.h"
 #include "springs_3d.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <limits>
 #include <stdexcept>
@@ -38,22 +43,26 @@ MeshEnergy mesh_energy(const Scene& scene, const MeshState& s) {
   return e;
 }
 
-Dynamics mesh_dynamics(const Scene& scene) {
+Dynamics mesh_dynamics(const Scene& scene, const std::vector<Anchor>& anchors) {
+  validate_anchors(scene.mesh.vertices(), anchors);
   const long n = scene.mesh.vertices();
   VectorXd m3(3 * n), mask = VectorXd::Ones(3 * n);
   for (Eigen::Index i = 0; i < n; ++i) m3.segment<3>(3 * i).setConstant(scene.mesh.m[i]);
   for (Eigen::Index p = 0; p < scene.pinned.size(); ++p) mask.segment<3>(3 * scene.pinned[p]).setZero();
-  const auto f = [scene, m3, mask](const VectorXd& q, const VectorXd& v, VectorXd& out) {
+  const auto f = [scene, anchors, m3, mask](const VectorXd& q, const VectorXd& v, VectorXd& out) {
     const Mesh& mesh = scene.mesh;
     out = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene.g);
     if (scene.damping != 0) out -= scene.damping * m3.cwiseProduct(v);
+    for (const Anchor& a : anchors) out.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
     out.array() *= mask.array();
   };
-  const auto K = [scene, mask](const VectorXd& q, MatrixXd& out) {
+  const auto K = [scene, anchors, mask](const VectorXd& q, MatrixXd& out) {
     const Mesh& mesh = scene.mesh;
-    out = mask.asDiagonal() * MatrixXd(scene.hessian == Hessian::projected
-                                           ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                                           : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k));
+    out = MatrixXd(scene.hessian == Hessian::projected
+                       ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                       : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k));
+    for (const Anchor& a : anchors) out.block<3, 3>(3 * a.vertex, 3 * a.vertex).diagonal().array() -= a.k;
+    out = mask.asDiagonal() * out;
   };
   return Dynamics(m3, f, K, [scene](const VectorXd& q) { return mesh_potential_energy(scene, q); });
 }
@@ -67,10 +76,32 @@ MeshState rest_state(const Scene& scene) {
 // Simulation: M, (1 + dt alpha) M and P once; f, K (and the check of the step matrix) each step
 // ---------------------------------------------------------------------------------------------
 
+namespace {
+
+// The explicit integrators of chapters 3 and 4, as the scene names them.
+Method chapter_method(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::forward_euler: return {"forward Euler", forward_euler_step, 1};
+    case Integrator::symplectic_euler: return {"symplectic Euler", symplectic_euler_step, 1};
+    case Integrator::heun: return {"Heun", heun_step, 2};
+    case Integrator::rk4: return {"RK4", rk4_step, 4};
+    case Integrator::linearly_implicit: break;
+  }
+  throw std::invalid_argument(std::string(name(integrator)) + " is not an explicit integrator");
+}
+
+}  // namespace
+
 Simulation::Simulation(const Scene& scene)
-    : scene_(scene), M_(mass_matrix(scene.mesh.m)),
-      ldlt_(std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>()) {
-  require_non_negative("damping alpha", scene_.damping);
+    : scene_(scene), ldlt_(std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>()) {
+  validate_scene(scene_);
+  if (is_explicit(scene_.integrator)) {  // chapter 3's or 4's step: no M, no P
+    method_ = chapter_method(scene_.integrator);
+    dynamics_ = std::make_shared<const Dynamics>(mesh_dynamics(scene_));
+    workspace_ = std::make_shared<Workspace>(3 * scene_.mesh.vertices(), method_.stages);
+    return;
+  }
+  M_ = mass_matrix(scene_.mesh.m);
   // f_d = -alpha M v taken implicitly: ((1 + dt alpha) M - dt^2 K) v+ = M v + dt f is the
   // exercise's step (eq. 6.7) with M_step = (1 + dt alpha) M and f + f_d for f.
   M_step_ = (1 + scene_.dt * scene_.damping) * M_;
@@ -82,7 +113,9 @@ VectorXd Simulation::free_force(const VectorXd& q) const {
   const Mesh& mesh = scene_.mesh;
   const VectorXd f =
       assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene_.g);
-  return scene_.pinned.size() > 0 ? VectorXd(P_ * f) : f;
+  if (scene_.pinned.size() == 0) return f;
+  return P_.size() > 0 ? VectorXd(P_ * f)  // (an explicit integrator's driver made no P)
+                       : VectorXd(selection_matrix(static_cast<int>(mesh.vertices()), scene_.pinned) * f);
 }
 
 Eigen::SparseMatrix<double> Simulation::stiffness(const VectorXd& q) const {
@@ -113,6 +146,7 @@ void Simulation::check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<
 void Simulation::set_anchors(const std::vector<Anchor>& anchors) {
   validate_anchors(scene_.mesh.vertices(), anchors);
   anchors_ = anchors;
+  if (dynamics_) dynamics_ = std::make_shared<const Dynamics>(mesh_dynamics(scene_, anchors_));
 }
 
 // An anchor is a spring to a point that never moves: its force k (x* - x_i) on i, and its
@@ -132,10 +166,64 @@ bool Simulation::any_spring_compressed(const VectorXd& q) const {
   return false;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Explicit integrators: chapter 3's and 4's steps on the scene's equations of motion
+// ---------------------------------------------------------------------------------------------
+
+MeshState Simulation::explicit_step(const MeshState& s) {
+  State y(s.q, s.v);
+  method_.step(*dynamics_, scene_.dt, y, *workspace_);
+  ++steps_taken_;
+  if (y.q.size() != s.q.size() || y.v.size() != s.v.size() || !y.q.allFinite() || !y.v.allFinite())
+    throw Diverged(method_.name, steps_taken_, scene_.dt, stable_dt_bound());
+  return {y.q, y.v};
+}
+
+namespace {
+
+// omega_max^2 of the scene at rest: the largest eigenvalue of W^1/2 (-K) W^1/2 (W = M^-1, 0 at
+// the pins) by power iteration on chapter 6's K.
+double max_frequency(const Scene& scene) {
+  const Mesh& mesh = scene.mesh;
+  const Eigen::SparseMatrix<double> K = assemble_stiffness(flatten(mesh.X), mesh.E, mesh.l0, mesh.k);
+  VectorXd w(3 * mesh.vertices());
+  for (Eigen::Index i = 0; i < mesh.vertices(); ++i) w.segment<3>(3 * i).setConstant(1 / std::sqrt(mesh.m[i]));
+  for (Eigen::Index p = 0; p < scene.pinned.size(); ++p) w.segment<3>(3 * scene.pinned[p]).setZero();
+  VectorXd x = w.unaryExpr([](double wi) { return wi > 0 ? 1.0 : 0.0; });
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] *= 1 + 0.3 * std::sin(1.7 * static_cast<double>(i));
+  double lambda = 0;
+  for (int it = 0; it < 500 && x.norm() > 0; ++it) {
+    x.normalize();
+    const VectorXd y = -(w.asDiagonal() * (K * (w.asDiagonal() * x)));
+    lambda = x.dot(y);
+    x = y;
+  }
+  return std::sqrt(std::max(lambda, 0.0));
+}
+
+}  // namespace
+
+double Simulation::stable_dt_bound() const {
+  const double infinity = std::numeric_limits<double>::infinity();
+  if (!is_explicit(scene_.integrator) || scene_.damping != 0) return infinity;
+  if (scene_.integrator == Integrator::forward_euler || scene_.integrator == Integrator::heun) return 0;
+  const double factor = scene_.integrator == Integrator::symplectic_euler ? 2 : 2 * std::sqrt(2.0);
+  try {
+    return factor / max_frequency(scene_);
+  } catch (const NotImplemented&) {  // a student's assemble_stiffness still to write: no bound
+    return infinity;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The step
+// ---------------------------------------------------------------------------------------------
+
 MeshState Simulation::step(const MeshState& s) {
   const Mesh& mesh = scene_.mesh;
   require_size("state q", s.q.size(), 3 * mesh.vertices());
   require_size("state v", s.v.size(), 3 * mesh.vertices());
+  if (dynamics_) return explicit_step(s);
   VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
                gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
   Eigen::SparseMatrix<double> K = stiffness(s.q);

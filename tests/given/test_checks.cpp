@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cmath>
 #include <limits>
 
@@ -49,4 +51,13 @@ TEST(Diverged, SaysTheStepAndTheStableBound) {
   EXPECT_STREQ(e.what(),
                "forward Euler diverged at step 42 with dt = 0.5; its stable step bound for this "
                "problem is dt < 0.25");
+}
+
+TEST(Diverged, SaysNoStepIsStableForABoundOfZero) {
+  // forward Euler on an undamped oscillation: every dt gains energy (not "dt < 0")
+  const wb::Diverged e("forward Euler", 7, 0.01, 0.0);
+  const std::string what = e.what();
+  EXPECT_NE(what.find("no time step is stable for this method"), std::string::npos) << what;
+  EXPECT_EQ(what.find("dt < 0"), std::string::npos) << what;
+  EXPECT_EQ(e.stable_dt_bound(), 0.0);
 }

@@ -16,6 +16,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -237,42 +239,45 @@ TEST(FastPath, ImplicitDampingMatchesADenseSolve) {
 }
 
 // Chapter 3/4 steps through the given driver on chapter 6's forces (pinned: no force).
-wb::Dynamics chapter_dynamics(const wb::Mesh& mesh, const Eigen::VectorXi& pins, double alpha) {
-  VectorXd m3(3 * mesh.vertices()), mask = VectorXd::Ones(3 * mesh.vertices());
-  for (long i = 0; i < mesh.vertices(); ++i) m3.segment<3>(3 * i).setConstant(mesh.m[i]);
-  for (Eigen::Index p = 0; p < pins.size(); ++p) mask.segment<3>(3 * pins[p]).setZero();
-  return wb::Dynamics(m3, [=](const VectorXd& q, const VectorXd& v, VectorXd& f) {
-    f = (wb::assemble_forces(q, mesh.E, mesh.l0, mesh.k) + wb::gravity_forces(q, mesh.m, g) -
-         alpha * m3.cwiseProduct(v)).cwiseProduct(mask);
-  });
-}
-
-TEST(FastPath, ExplicitIntegratorsMatchChapters3And4) {
+// The fast engine's explicit steps against chapter 7's driver with the same integrator, which
+// takes chapter 3's or 4's step on the scene as a wb::Dynamics (wb::mesh_dynamics), with
+// damping and with an anchor; and the stable step bounds the two compute (Lanczos on the fast
+// engine's K, power iteration on chapter 6's).
+TEST(FastPath, ExplicitIntegratorsMatchChapters3And4ThroughTheDriver) {
   const wb::Mesh chain = wb::chain(12, 0.08, 60.0, 0.02);
   const Eigen::VectorXi pins = Eigen::VectorXi::Constant(1, 0);
   const double dt = 2e-3;
-  const VectorXd q0 = wb::flatten(chain.X);
-  for (double alpha : {0.0, 2.5}) {
-    const wb::Dynamics d = chapter_dynamics(chain, pins, alpha);
-    const std::pair<wb::Integrator, wb::Step> pairs[] = {
-        {wb::Integrator::forward_euler, wb::forward_euler_step},
-        {wb::Integrator::symplectic_euler, wb::symplectic_euler_step},
-        {wb::Integrator::heun, wb::heun_step},
-        {wb::Integrator::rk4, wb::rk4_step}};
-    for (const auto& [I, step] : pairs) {
-      const wb::State ref = wb::integrate({sim::name(I), step, 4}, d, wb::State(q0, VectorXd::Zero(q0.size())), dt, 300);
-      sim::Setup desc(chain, pins, g, dt, I);
-      desc.damping = alpha;
-      sim::Simulator s(desc);
-      s.run(300);
-      EXPECT_LT(max_diff(s.q(), ref.q), 1e-10) << sim::name(I) << ", alpha " << alpha;
-      EXPECT_LT(max_diff(s.v(), ref.v), 1e-10) << sim::name(I) << ", alpha " << alpha;
-      desc.skips = sim::Skips::none();  // every skip off: the same states
-      sim::Simulator t(desc);
-      t.run(300);
-      EXPECT_LT(max_diff(t.q(), s.q()), 1e-12) << sim::name(I) << " with every skip off";
-    }
-  }
+  const std::vector<wb::Anchor> pull = {{11, Eigen::Vector3d(0.9, 0.0, 0.2), 30.0}};
+  for (double alpha : {0.0, 2.5})
+    for (bool anchored : {false, true})
+      for (wb::Integrator I : {wb::Integrator::forward_euler, wb::Integrator::symplectic_euler,
+                               wb::Integrator::heun, wb::Integrator::rk4}) {
+        sim::Setup desc(chain, pins, g, dt, I);
+        desc.damping = alpha;
+        wb::Simulation driver(desc);
+        if (anchored) driver.set_anchors(pull);
+        wb::MeshState ref = wb::rest_state(desc);
+        for (int n = 0; n < 300; ++n) ref = driver.step(ref);
+        const std::string what = std::string(sim::name(I)) + ", alpha " + std::to_string(alpha) +
+                                 (anchored ? ", anchored" : "");
+        sim::Simulator s(desc);
+        if (anchored) s.set_anchors(pull);
+        s.run(300);
+        EXPECT_LT(max_diff(s.q(), ref.q), 1e-10) << what;
+        EXPECT_LT(max_diff(s.v(), ref.v), 1e-10) << what;
+        desc.skips = sim::Skips::none();  // every skip off: the same states
+        sim::Simulator t(desc);
+        if (anchored) t.set_anchors(pull);
+        t.run(300);
+        EXPECT_LT(max_diff(t.q(), s.q()), 1e-12) << what << " with every skip off";
+        if (alpha == 0 && !anchored) {
+          const double fast = s.stable_dt_bound(), textbook = driver.stable_dt_bound();
+          if (I == wb::Integrator::symplectic_euler || I == wb::Integrator::rk4)
+            EXPECT_NEAR(textbook, fast, 1e-3 * fast) << what << ": the stable step bounds";
+          else
+            EXPECT_EQ(textbook, 0.0) << what << ": no dt is stable";
+        }
+      }
 }
 
 // The shared force kernel (two passes per block of 32 springs, two springs at once in the first)
