@@ -11,6 +11,9 @@ endforeach()
 add_library(wb_figure_context STATIC figure.cpp)
 target_include_directories(wb_figure_context PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GNUPLOT_IOSTREAM_INCLUDE})
 target_link_libraries(wb_figure_context PUBLIC Boost::iostreams Boost::filesystem PRIVATE wb_warnings)
+# render_figure: a script to PNG + SVG with the same context (bench plots, grade-all's report).
+add_executable(render_figure render_main.cpp)
+target_link_libraries(render_figure PRIVATE wb_figure_context wb_warnings)
 add_library(wb_figures OBJECT ${figure_src})
 target_link_libraries(wb_figures PUBLIC wb_common wb_figure_context PRIVATE wb_warnings)
 # data/ by its absolute path: __FILE__ is relative under ccache's base_dir, so it cannot say.

@@ -14,7 +14,7 @@ namespace wb::plots {
 
 Context::Context(std::string out_dir, std::string script_dir, std::string build)
     : out_dir_(std::move(out_dir)), script_dir_(std::move(script_dir)), build_(std::move(build)) {
-  fs::create_directories(fs::path(out_dir_) / "data");
+  fs::create_directories(out_dir_);  // (data/ when the first data file is written)
 }
 
 std::string Context::data(const std::string& name, const Rows& rows) {
@@ -22,6 +22,7 @@ std::string Context::data(const std::string& name, const Rows& rows) {
 }
 
 std::string Context::data_blocks(const std::string& name, const std::vector<Rows>& blocks) {
+  fs::create_directories(fs::path(out_dir_) / "data");
   const std::string path = (fs::path(out_dir_) / "data" / (name + ".dat")).string();
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);

@@ -91,12 +91,12 @@ def plot_vars(out, script, extra):
     return {}
 
 
-def render(out, figure, script, extra):
+def render(out, figure, script, extra, build):
     """Draws bench/<script>.gp into out/<figure>.png and .svg (the terminals plots/ uses)."""
     gp = ROOT / "bench" / f"{script}.gp"
     png, svg = out / f"{figure}.png", out / f"{figure}.svg"
     variables = {"datadir": quote(str(out) + "/"), **plot_vars(out, script, extra)}
-    draw_gnuplot(gp, png, svg, variables)
+    draw_gnuplot(gp, png, svg, variables, build_dir=build)
     say(f"  drew {png.name} and {svg.name}")
 
 
@@ -184,7 +184,7 @@ def run(args):
     build = Path(args.build_dir)
     if not args.no_build:
         say("building the benchmarks ...")
-        cmake_build(build, targets=[f"bench_{b[0]}" for b in selected])
+        cmake_build(build, targets=[f"bench_{b[0]}" for b in selected] + ["render_figure"])
     out = Path(args.out or ROOT / "bench" / "out").resolve()
     out.mkdir(parents=True, exist_ok=True)
     command = "./workbook bench" + (" --quick" if args.quick else "") + \
@@ -209,7 +209,7 @@ def run(args):
         elif subprocess.run(cmd).returncode != 0:
             raise WorkbookError(f"bench_{name} failed")
         for figure, script, extra in plots:
-            render(out, figure, script, extra)
+            render(out, figure, script, extra, build)
         say(f"  ({time.time() - t0:.0f} s)")
         (out / f"{name}.run").write_text(
             f"Measured by `{command}` on {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')} "

@@ -246,22 +246,22 @@ def gnuplot_quote(text):
     return "'" + str(text).replace("'", "''") + "'"
 
 
-def draw_gnuplot(gp, png, svg, variables, size="1200,700"):
-    """Runs gnuplot script `gp` twice, into `png` and `svg` (the terminals plots/ uses), with
-    `variables` (name: gnuplot expression) set first. Raises unless the PNG was drawn."""
-    for f in (png, svg):
-        if Path(f).exists():
-            Path(f).unlink()
-    commands = []
-    for terminal, path in ((f"pngcairo size {size} enhanced font 'DejaVu Sans,12'", png),
-                           (f"svg size {size} dynamic enhanced font 'DejaVu Sans,12' "
-                            "background rgb 'white'", svg)):
-        commands.append("reset")
-        commands += [f"{k} = {v}" for k, v in variables.items()]
-        commands += [f"set terminal {terminal}", f"set output {gnuplot_quote(path)}",
-                     f"load {gnuplot_quote(gp)}", "unset output"]
-    proc = subprocess.run(["gnuplot"], input="\n".join(commands) + "\n", capture_output=True,
-                          text=True)
-    if proc.returncode != 0 or not Path(png).is_file() or Path(png).stat().st_size == 0:
+def draw_gnuplot(gp, png, svg, variables, size="1200,700", build_dir=DEFAULT_BUILD):
+    """Draws gnuplot script `gp` into `png` and `svg` (one folder, one stem) with `variables`
+    (name: gnuplot expression) set first, through the figures' own renderer (plots/figure.cpp,
+    the program render_figure of the build folder, built if missing). Raises unless both were
+    drawn."""
+    png, svg = Path(png), Path(svg)
+    if png.parent != svg.parent or png.stem != svg.stem:
+        raise WorkbookError(f"draw_gnuplot: {png} and {svg} must share a folder and a name")
+    try:
+        program = exe(build_dir, "render_figure")
+    except WorkbookError:  # (built only when missing: a build folder ctest is testing stays still)
+        cmake_build(build_dir, targets=["render_figure"])
+        program = exe(build_dir, "render_figure")
+    width, height = size.split(",")
+    proc = subprocess.run([str(program), str(gp), str(png.parent), png.stem, width, height]
+                          + [f"{k}={v}" for k, v in variables.items()], capture_output=True, text=True)
+    if proc.returncode != 0:
         raise WorkbookError(f"gnuplot could not draw {png} from {Path(gp).name}:\n"
-                            f"{proc.stderr.strip()}")
+                            f"{(proc.stdout + proc.stderr).strip()}")
