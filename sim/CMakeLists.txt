@@ -1,8 +1,10 @@
 # wb_sim: the workbook's fast mass-spring simulator (library code, not an exercise): the stages
 # a scene needs and no more, the sparse system built once, the 1D spring's step maps, and the
-# stability theory the stress tests compare with. It calls no chapter's function: it needs the
-# given code only (the scene, the step check); its users that compare it with the chapters
-# (tests/sim, bench/, simulate) link the chapters' reference themselves.
+# stability theory the stress tests compare with. Its generic path (Skips::pattern off, the
+# benchmarks' baseline) is the chapters' own assembly and reduction, so it links the chapters'
+# reference privately; its users that compare it with the chapters (tests/sim, bench/,
+# simulate) name the reference themselves.
+wb_all_libraries(reference wb_sim_textbook_kernels)
 # The simulator by concern: scene.cpp (names, scene, validation, energy), simulator.cpp
 # (construction, state, the step driver), explicit_step.cpp, rk4_nystrom.cpp (the fused RK4
 # passes and their AVX variant), implicit_step.cpp (the solver trial, LDL^T or CG, the
@@ -12,4 +14,4 @@ add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.
             implicit_step.cpp newton_safeguard.cpp spectrum.cpp sparse_system.cpp multigrid.cpp
             stability.cpp adaptive.cpp)
 target_include_directories(wb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(wb_sim PUBLIC wb_core PRIVATE wb_warnings)
+target_link_libraries(wb_sim PUBLIC wb_core PRIVATE ${wb_sim_textbook_kernels} wb_warnings)

@@ -6,6 +6,9 @@
 
 #include "wb/step_check.h"
 
+#include "assembly.h"  // the textbook kernels of the generic path: chapters 6 and 7
+#include "pins.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -78,33 +81,21 @@ void Simulator::implicit_step() {
   f_.setZero();
   if (s.generic) {
     // Skips::pattern off: the pattern is found again every step. LDL^T: what most course
-    // code does (chapter 6's triplets, setFromTriplets, SimplicialLDLT::compute); CG: its
-    // block pattern rebuilt (sorting every row) before the values are written.
+    // code does, and the chapters' own functions do (chapter 6's triplets, setFromTriplets,
+    // chapter 7's reduction, SimplicialLDLT::compute); CG: its block pattern rebuilt (sorting
+    // every row) before the values are written.
     if (solver == Solver::ldlt) {
-      std::vector<Eigen::Triplet<double>> T;
-      T.reserve(static_cast<std::size_t>(36 * springs_.size() + 3 * s.natural.u.slots()));
-      for (int p = 0; p < s.natural.u.slots(); ++p)
-        for (int c = 0; c < 3; ++c) T.emplace_back(3 * p + c, 3 * p + c, s.natural.mslot[static_cast<std::size_t>(p)]);
-      for (int j = 0; j < springs_.size(); ++j) {
-        double fa[3], H[6];
-        spring_force_and_hessian(springs_, j, q_.data(), scene_.hessian, fa, H);
-        const int a = springs_.a[static_cast<std::size_t>(j)], b = springs_.b[static_cast<std::size_t>(j)];
-        for (int c = 0; c < 3; ++c) f_[3 * a + c] += fa[c], f_[3 * b + c] -= fa[c];
-        const int ps[2] = {s.natural.u.slot_of_vertex[static_cast<std::size_t>(a)],
-                           s.natural.u.slot_of_vertex[static_cast<std::size_t>(b)]};
-        for (int x = 0; x < 2; ++x)
-          for (int y = 0; y < 2; ++y) {
-            if (ps[x] < 0 || ps[y] < 0) continue;
-            const double scale = x == y ? dt2 : -dt2;
-            for (int r = 0; r < 3; ++r)
-              for (int c = 0; c < 3; ++c) T.emplace_back(3 * ps[x] + r, 3 * ps[y] + c, scale * H[sym6(r, c)]);
-          }
-      }
-      add_anchors(s.natural.u, [&](int p, double c) {
-        for (int i = 0; i < 3; ++i) T.emplace_back(3 * p + i, 3 * p + i, c);
-      });
-      s.generic_A.resize(s.natural.u.size(), s.natural.u.size());
-      s.generic_A.setFromTriplets(T.begin(), T.end());
+      // the textbook kernels of the stage: chapter 6's assembly (eq. 6.4, 6.5: triplets,
+      // setFromTriplets), the anchors, and P (M_step - dt^2 K) P^T with chapter 7's P
+      const Mesh& mesh = scene_.mesh;
+      Eigen::SparseMatrix<double> K =
+          scene_.hessian == Hessian::projected ? assemble_projected_stiffness(q_, mesh.E, mesh.l0, mesh.k)
+                                               : assemble_stiffness(q_, mesh.E, mesh.l0, mesh.k);
+      f_ = assemble_forces(q_, mesh.E, mesh.l0, mesh.k);
+      add_anchor_forces(q_, f_);
+      for (const Anchor& a : anchors_)
+        for (int c = 0; c < 3; ++c) K.coeffRef(3 * a.vertex + c, 3 * a.vertex + c) -= a.k;
+      s.generic_A = s.generic_P * (s.generic_M - dt2 * K) * s.generic_P.transpose();
     } else {
       s.cgs.B = BlockCsr(springs_, s.cgs.u);
       s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());

@@ -198,10 +198,11 @@ struct Simulator::Implicit {
   bool constant = false;  // linear scene: A assembled and factorised once
   bool constant_stale = false;  // anchored steps changed A: assemble and factorise it again
   double residual = 0;    // CG's relative residual; -1: LDL^T's, computed on demand
-  // The generic path (Skips::pattern off): LDL^T from triplets, setFromTriplets and a full
-  // SimplicialLDLT::compute (ordering, analysis, factorisation) every step; CG with its block
-  // pattern rebuilt every step.
+  // The generic path (Skips::pattern off): LDL^T on the chapters' assembly (chapter 6's
+  // triplets, chapter 7's P) with a full SimplicialLDLT::compute (ordering, analysis,
+  // factorisation) every step; CG with its block pattern rebuilt every step.
   detail::Slots natural;
+  Eigen::SparseMatrix<double> generic_M, generic_P;  // (1 + dt alpha) M and P, made once
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> generic_ldlt;
   Eigen::SparseMatrix<double> generic_A;
   // automatic: the trial steps' best times (LDL^T, CG with the scene's preconditioner, CG with

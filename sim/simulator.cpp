@@ -5,6 +5,8 @@
 #include "wb/sim/simulator.h"
 #include "implicit_systems.h"
 
+#include "assembly.h"  // the generic path's M and P: chapters 6 and 7
+#include "pins.h"
 #include "wb/core.h"
 
 #include <algorithm>
@@ -69,6 +71,10 @@ Simulator::Simulator(Setup setup) : scene_(std::move(setup)) {
     if (implicit && !skip.pattern) {
       s.generic = true;
       s.natural.init_slots(natural_unknowns(n, scene_.pinned), scene_.mesh.m, mass_factor);
+      if (scene_.solver != Solver::cg) {  // LDL^T (automatic tries it): the chapters' M and P
+        s.generic_M = mass_factor * mass_matrix(scene_.mesh.m);
+        s.generic_P = selection_matrix(n, scene_.pinned);
+      }
       if (scene_.solver != Solver::ldlt) {
         s.cgs.init_slots(s.natural.u, scene_.mesh.m, mass_factor);
         s.cg = PreconditionedCG(s.cgs.u.slots(), scene_.preconditioner);
