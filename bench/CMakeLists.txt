@@ -1,18 +1,13 @@
-# Benchmarks (bench/*.cpp), the fast simulator they measure (sim/) and its tests (tests/sim/).
+# Benchmarks (bench/*.cpp) of the fast simulator (sim/) against the chapters, GSL and odeint.
 # `./workbook bench [--quick] [--out DIR]` builds and runs them; ctest's bench.quick runs the
 # quick mode as a smoke test. They compare the workbook with its own chapters' reference, so
 # they need every chapter they use and the solutions (the student handout has none).
-foreach(ch 01_spring_1d 03_euler 04_runge_kutta 05_springs_3d 06_assembly 07_pins)
-  if(NOT ch IN_LIST WB_CHAPTERS)
-    message(STATUS "bench: chapter ${ch} is not configured, so no benchmarks and no sim tests")
-    return()
-  endif()
-endforeach()
-if(NOT IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions)
+# The fast simulator (sim/, top-level CMakeLists) exists where the solutions and chapters 3-7 do.
+if(NOT TARGET wb_sim)
+  message(STATUS "bench: no fast simulator in this build, so no benchmarks")
   return()
 endif()
 
-add_subdirectory(${CMAKE_SOURCE_DIR}/sim ${CMAKE_BINARY_DIR}/sim)
 wb_all_libraries(reference wb_bench_chapter_libs)  # what the benchmarks compare the engine with
 
 # The benchmark programs share a small harness (timing rounds, CSV, Markdown).
@@ -37,7 +32,6 @@ target_include_directories(bench_demo_step PRIVATE ${CMAKE_SOURCE_DIR}/demo/src)
 target_link_libraries(bench_demo_step PRIVATE wb_bench_harness wb_sim wb_warnings)
 set_target_properties(bench_demo_step PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
-add_subdirectory(${CMAKE_SOURCE_DIR}/tests/sim ${CMAKE_BINARY_DIR}/tests/sim)
 
 # The smoke test of `./workbook bench --quick`: every benchmark runs and writes its CSV files
 # and plots (checked non-empty). Numbers are never asserted.

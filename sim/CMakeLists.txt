@@ -1,3 +1,14 @@
+# (Built from the top-level CMakeLists.txt when the folder exists: not in the student handout.)
+foreach(ch 01_spring_1d 03_euler 04_runge_kutta 05_springs_3d 06_assembly 07_pins)  # (tests/sim use 1)
+  if(NOT ch IN_LIST WB_CHAPTERS)
+    message(STATUS "sim: chapter ${ch} is not configured, so no fast simulator and no sim tests")
+    return()
+  endif()
+endforeach()
+if(NOT IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions)
+  return()
+endif()
+
 # wb_sim: the workbook's fast mass-spring simulator (library code, not an exercise): the stages
 # a scene needs and no more, the sparse system built once, the 1D spring's step maps, and the
 # stability theory the stress tests compare with. Its generic path (Skips::pattern off, the
@@ -15,3 +26,6 @@ add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.
             stability.cpp adaptive.cpp)
 target_include_directories(wb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wb_sim PUBLIC wb_core PRIVATE ${wb_sim_textbook_kernels} wb_warnings)
+
+# Its tests: against the chapters' reference, the stress tests (tests/sim/).
+add_subdirectory(${CMAKE_SOURCE_DIR}/tests/sim ${CMAKE_BINARY_DIR}/tests/sim)

@@ -17,7 +17,7 @@ target_compile_definitions(wb_simulate PRIVATE WB_SIMULATE_SCRIPTS="${CMAKE_CURR
 wb_all_libraries(student student_libs)
 add_executable(simulate_student engine_student.cpp)
 target_link_libraries(simulate_student PRIVATE wb_simulate ${student_libs} wb_warnings)
-# The fast engine exists where the solutions do (bench/CMakeLists.txt builds wb_sim); the
+# The fast engine exists where the solutions do (sim/CMakeLists.txt builds wb_sim); the
 # student handout has only the student program, which is then its reference too.
 if(TARGET wb_sim)
   wb_all_libraries(reference reference_libs)
