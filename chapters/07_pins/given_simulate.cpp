@@ -78,13 +78,14 @@ MeshState rest_state(const Scene& scene) {
 
 namespace {
 
-// The explicit integrators of chapters 3 and 4, as the scene names them.
+// The explicit integrators of chapters 3 and 4, as the scene names them (a workspace of 4
+// slopes each, as wb::integrate gives: a step may use any of them).
 Method chapter_method(Integrator integrator) {
   switch (integrator) {
-    case Integrator::forward_euler: return {"forward Euler", forward_euler_step, 1};
-    case Integrator::symplectic_euler: return {"symplectic Euler", symplectic_euler_step, 1};
-    case Integrator::heun: return {"Heun", heun_step, 2};
-    case Integrator::rk4: return {"RK4", rk4_step, 4};
+    case Integrator::forward_euler: return {"forward Euler", forward_euler_step};
+    case Integrator::symplectic_euler: return {"symplectic Euler", symplectic_euler_step};
+    case Integrator::heun: return {"Heun", heun_step};
+    case Integrator::rk4: return {"RK4", rk4_step};
     case Integrator::linearly_implicit: break;
   }
   throw std::invalid_argument(std::string(name(integrator)) + " is not an explicit integrator");

@@ -280,6 +280,28 @@ TEST(FastPath, ExplicitIntegratorsMatchChapters3And4ThroughTheDriver) {
       }
 }
 
+// An explicit run of chapter 7's driver that blows up says where, and what dt would do.
+TEST(Driver, AnExplicitRunThatDivergesNamesTheStepAndTheStableBound) {
+  const wb::Mesh chain = wb::chain(12, 0.08, 60.0, 0.02);
+  const Eigen::VectorXi pins = Eigen::VectorXi::Constant(1, 0);
+  const std::pair<wb::Integrator, const char*> cases[] = {
+      {wb::Integrator::symplectic_euler, "its stable step bound for this problem is dt < "},
+      {wb::Integrator::forward_euler, "no time step is stable for this method"}};
+  for (const auto& [I, words] : cases) {
+    wb::Simulation driver(wb::Scene(chain, pins, g, 0.05, I));  // 2 / omega_max is ~0.007 s
+    wb::MeshState s = wb::rest_state(driver.scene());
+    try {
+      for (int n = 0; n < 100000; ++n) s = driver.step(s);
+      ADD_FAILURE() << sim::name(I) << " at dt = 0.05 should have diverged";
+    } catch (const wb::Diverged& e) {
+      const std::string what = e.what();
+      EXPECT_GT(e.step(), 0) << what;
+      EXPECT_NE(what.find(std::string(sim::name(I)) + " diverged at step "), std::string::npos) << what;
+      EXPECT_NE(what.find(words), std::string::npos) << what;
+    }
+  }
+}
+
 // The shared force kernel (two passes per block of 32 springs, two springs at once in the first)
 // against the one-loop form of eq. 6.4 written here: the same numbers bit for bit, for spring
 // counts that leave a tail, fill blocks exactly or span several, and springs that share ends.
