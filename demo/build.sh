@@ -52,7 +52,7 @@ fi
 SOURCES=("$HERE/src/verlet_cloth.cpp" "$HERE/src/bindings_article.cpp")
 INCLUDES=(-I"$HERE/src")
 DEFINES=()
-WORKBOOK_CHAPTERS=(03_euler 04_runge_kutta 05_springs_3d 06_assembly 07_pins)
+WORKBOOK_CHAPTERS=(01_spring_1d 03_euler 04_runge_kutta 05_springs_3d 06_assembly 07_pins)
 have_workbook=1
 for ch in "${WORKBOOK_CHAPTERS[@]}"; do
   compgen -G "$ROOT/chapters/$ch/*.h" >/dev/null || have_workbook=0
@@ -70,7 +70,8 @@ if [[ $have_workbook == 1 ]]; then
   done
   INCLUDES+=(-I"$ROOT/chapters/common" -I/usr/include/eigen3)
   # Chapter 7's driver takes every integrator a scene names: the explicit ones are chapter 3's
-  # and 4's steps on the scene as a wb::Dynamics, so chapters 3 and 4 are compiled in too.
+  # and 4's steps on the scene as a wb::Dynamics, so chapters 3 and 4 (and chapter 1, which
+  # chapter 3 uses) are compiled in too.
   for ch in "${WORKBOOK_CHAPTERS[@]}"; do
     INCLUDES+=(-I"$ROOT/chapters/$ch")
     if [[ $BUILD == reference ]]; then
@@ -92,7 +93,7 @@ if [[ $have_workbook == 1 ]]; then
     DEFINES+=(-DDEMO_STUDENT -DDEMO_NO_FAST_ENGINE)
   fi
 else
-  echo "build.sh: chapters 03-07 are not all there yet: building the article mode only" >&2
+  echo "build.sh: chapters 01 and 03-07 are not all there yet: building the article mode only" >&2
   DEFINES+=(-DDEMO_NO_WORKBOOK)
 fi
 
@@ -169,7 +170,7 @@ echo "demo built ($BUILD): $SITE/index.html"
 # ---------------------------------------------------------------- the step under node (--bench)
 if [[ $BENCH == 1 ]]; then
   [[ $have_workbook == 1 && $BUILD == reference ]] || {
-    echo "build.sh: --bench needs the reference build with chapters 03-07" >&2; exit 1; }
+    echo "build.sh: --bench needs the reference build with chapters 01 and 03-07" >&2; exit 1; }
   bench_sources=("$ROOT/bench/demo_step.cpp" "$ROOT/bench/harness.cpp")
   for src in "${SOURCES[@]}"; do  # the page's objects but the page's own (its bindings)
     [[ "$(basename "$src")" == bindings_* || "$(basename "$src")" == verlet_cloth.cpp ]] || bench_sources+=("$src")
