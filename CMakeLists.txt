@@ -42,9 +42,11 @@ if(WB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
         ${WB_CCACHE_PROGRAM})
   endif()
 endif()
-# Precompiled Eigen (and GoogleTest) headers for the instructor's side: the reference, the
-# tests, the mutants. Never for the student's files, which compile exactly as when graded.
-option(WB_PCH "Precompile the Eigen and GoogleTest headers of the reference, tests and mutants" ON)
+# Precompiled Eigen (and GoogleTest) headers: the reference, the tests, the mutants and the
+# student's files. The student's files use wb_pch_eigen_lenient (Eigen and std only, with the
+# student's flags) here and in the grading build alike, so they compile exactly as when graded;
+# the grader's sandbox may read that header and nothing else of the build (grading/slot.py).
+option(WB_PCH "Precompile the Eigen and GoogleTest headers" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -83,7 +85,8 @@ add_library(wb_common INTERFACE)
 target_link_libraries(wb_common INTERFACE wb_core)
 # The precompiled Eigen headers live in targets of their own, one per set of flags (GCC ignores
 # a precompiled header made with other macros: wb_core has tinyobjloader's, and -Wpedantic
-# changes one): wb_pch_eigen for the reference, wb_pch_eigen_lenient for the mutants.
+# changes one): wb_pch_eigen for the reference, wb_pch_eigen_lenient for the student's files
+# and the mutants. Only system headers go in them: the grading sandbox reads the lenient one.
 if(WB_PCH)
   set(pch_source ${CMAKE_BINARY_DIR}/wb_pch_eigen.cpp)
   if(NOT EXISTS ${pch_source})
@@ -159,6 +162,7 @@ foreach(ch ${WB_CHAPTERS})
   file(GLOB stu_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/${ch}/*.cpp)
   add_library(wb_${ch}_student STATIC ${stu_src})
   target_link_libraries(wb_${ch}_student PUBLIC wb_${ch}_headers PRIVATE wb_student_warnings)
+  wb_reuse_pch(wb_${ch}_student wb_pch_eigen_lenient)
   if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions/${ch})
     add_library(wb_${ch}_reference STATIC ${ref_src})
     target_link_libraries(wb_${ch}_reference PUBLIC wb_${ch}_headers PRIVATE wb_warnings)

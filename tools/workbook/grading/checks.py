@@ -40,9 +40,12 @@ def dependencies(build_dir, objects):
     return deps
 
 
-def includes_outside(build_dir, objects, allowed_dir):
-    """[(object, header)] for headers outside `allowed_dir` and the system folders."""
-    allowed = str(allowed_dir).rstrip("/") + "/"
+def includes_outside(build_dir, objects, allowed_dirs):
+    """[(object, header)] for headers outside `allowed_dirs` (a folder or several: the
+    student's chapters/, the copy of the precompiled header) and the system folders."""
+    if isinstance(allowed_dirs, (str, Path)):
+        allowed_dirs = [allowed_dirs]
+    allowed = tuple(str(d).rstrip("/") + "/" for d in allowed_dirs)
     bad = []
     for obj, files in dependencies(build_dir, objects).items():
         for f in files:

@@ -74,7 +74,8 @@ def check_objects(slot, chapter):
                for e in chapter.exercises]
     objects = [o for o in objects if o.is_file()]
     reasons = []
-    for obj, header in checks.includes_outside(slot.build, objects, slot.src / "chapters"):
+    # (the precompiled header's copy, pch/, shows among them only where GCC could not use it)
+    for obj, header in checks.includes_outside(slot.build, objects, [slot.src / "chapters", slot.pch]):
         shown = header.replace(str(slot.src) + "/", "")
         reasons.append(f"{Path(obj).name[:-2]} includes {shown}, which is not part of the "
                        "workbook you were given: include only your chapter's headers, "

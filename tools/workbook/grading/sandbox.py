@@ -473,7 +473,8 @@ class TestBox:
 
 # ---------------------------------------------------------------- compiling student code
 
-SANDBOX_ENV = "WB_SANDBOX"   # JSON: {"uid": N, "tmp": dir, "sources": [dirs], "bwrap": bool}
+SANDBOX_ENV = "WB_SANDBOX"   # JSON: {"uid": N, "tmp": dir, "sources": [dirs], "bwrap": bool,
+                             #        "pch": {the build's precompiled header: its public copy}}
 
 
 def compile_main(argv):
@@ -483,9 +484,12 @@ def compile_main(argv):
     runs as the build's throw-away uid, in a private temporary folder, with limits (and with
     "bwrap": inside bubblewrap, where only the system folders, the sandboxed source folders,
     read-only, and that temporary folder exist); its object and dependency file are then
-    moved into the build folder by us. Any other compile (the
-    reference, the tests) runs as is. Without WB_SANDBOX in the environment, everything runs
-    as is."""
+    moved into the build folder by us. The student's files are compiled with a precompiled
+    header of Eigen and the standard library (CMakeLists.txt): its `-include` of the build's
+    header is pointed at the root-owned copy the slot keeps for the sandbox ("pch", made and
+    checked by Slot.publish_pch; read-only inside bubblewrap), so that nothing else of the
+    build needs to be visible. Any other compile (the reference, the tests) runs as is.
+    Without WB_SANDBOX in the environment, everything runs as is."""
     config = os.environ.get(SANDBOX_ENV)
     source = argv[argv.index("-c") + 1] if "-c" in argv else ""
     if not config:
@@ -502,11 +506,16 @@ def compile_main(argv):
                 i = args.index(flag) + 1
                 moves.append((tmp / name, os.path.abspath(args[i])))
                 args[i] = str(tmp / name)
+        pch = config.get("pch") or {}
+        for i in range(1, len(args)):
+            if args[i - 1] == "-include" and args[i] in pch:
+                args[i] = pch[args[i]]
         if uid is not None:
             os.chown(tmp, uid, uid)
         env = {"PATH": "/usr/bin:/bin", "LANG": "C.UTF-8", "TMPDIR": str(tmp)}
         if config.get("bwrap"):
-            args = bwrap_argv(args, ro=config["sources"], rw=[tmp], chdir=tmp)
+            readable = config["sources"] + sorted({os.path.dirname(c) for c in pch.values()})
+            args = bwrap_argv(args, ro=readable, rw=[tmp], chdir=tmp)
         try:
             code = subprocess.run(args, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
                                   preexec_fn=limits(4096, 300, 256 << 20, processes=64, uid=uid,

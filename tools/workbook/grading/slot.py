@@ -6,6 +6,9 @@
                      and the grader's own tests; as root only src/chapters and src/data are
                      readable by others
       build/         0700: configured for the graded chapters, -DWB_MUTANTS=OFF
+      pch/           0755: a copy of the student's files' precompiled header (Eigen and the
+                     standard library, nothing of the workbook: checked), which the sandboxed
+                     compile reads instead of the build's (the build stays closed to it)
       cc/            private temporary folders of the sandboxed compiles
       lock           flock'ed while a submission is being built here
 
@@ -40,6 +43,9 @@ SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "apps", "
 SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "tests/sim", "plots/out",
               "bench/out"}
 OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests may read
+# The precompiled header of the student's files (CMakeLists.txt), as CMake's Ninja generator
+# makes it: the build's CMakeFiles/TARGET.dir/cmake_pch.hxx and its .gch beside it.
+PCH_TARGET = "wb_pch_eigen_lenient"
 
 
 # The parts of the instructor tree a student may see (what the handout holds, `release`); the
@@ -175,6 +181,8 @@ class Slot:
         self.path.mkdir(parents=True, exist_ok=True)
         os.chmod(self.path, 0o711 if sandbox.ISOLATED else 0o700)
         self.src, self.build, self.cc = self.path / "src", self.path / "build", self.path / "cc"
+        self.pch = self.path / "pch"
+        self.pch_map = {}    # the build's precompiled header -> its copy in pch/ (publish_pch)
         self.jobs = jobs
         self.skeleton = {}
         self._digests = {}   # reference program -> (its mtime, its sha256 prefix)
@@ -225,9 +233,58 @@ class Slot:
             self._run(args, "configuring the grading build")
         os.chmod(self.build, 0o700)
         targets = [f"test_{ch.name}_reference" for ch in chapters]
-        say(f"  building the reference side ({len(targets)} chapter(s)) in {self.path} ...")
+        pch = self._pch_header()
+        if pch:
+            targets.append(PCH_TARGET)   # built here, as the instructor: never in the sandbox
+        say(f"  building the reference side ({len(chapters)} chapter(s)) in {self.path} ...")
         self._run(["ninja", "-C", str(self.build), "-j", str(self.jobs), *targets],
                   "building the tests against the reference", progress=True)
+        self.publish_pch(pch)
+
+    def _pch_header(self):
+        """The build's precompiled header of the student's files (cmake_pch.hxx), or None when
+        the build has none (-DWB_PCH=OFF)."""
+        header = self.build / "CMakeFiles" / f"{PCH_TARGET}.dir" / "cmake_pch.hxx"
+        return header if header.is_file() else None
+
+    def publish_pch(self, header):
+        """Copies the student's precompiled header (`header` and its .gch) into pch/, where the
+        sandboxed compile may read it: the compile's -include of the build's header is pointed
+        at the copy (sandbox.compile_main). Refused unless everything that went into it is a
+        system header (Eigen, the standard library): the sandbox must learn nothing of the
+        workbook from it."""
+        self.pch_map = {}
+        if header is None:
+            return
+        gch = header.with_name(header.name + ".gch")
+        rel = str(gch.relative_to(self.build))
+        deps = checks.dependencies(self.build, [gch]).get(rel)
+        if not gch.is_file() or deps is None:
+            raise WorkbookError(f"the precompiled header {rel} was not built, or ninja has no "
+                                "record of what went into it (a problem of the instructor tree)")
+        inside = [d for d in deps if not d.startswith(checks.SYSTEM_INCLUDES)
+                  and Path(d if d.startswith("/") else self.build / d).resolve().parent
+                  != header.parent]
+        if inside:
+            raise WorkbookError(f"the student's precompiled header {rel} holds {inside[0]}: only "
+                                "system headers (Eigen, the standard library) may go into it, "
+                                f"since the grading sandbox reads it (CMakeLists.txt, {PCH_TARGET})")
+        self.pch.mkdir(exist_ok=True)
+        os.chmod(self.pch, 0o755)
+        for source in (header, gch):
+            copy = self.pch / source.name
+            st = source.stat()
+            try:
+                kept = copy.stat()
+                same = (kept.st_size, kept.st_mtime_ns) == (st.st_size, st.st_mtime_ns)
+            except OSError:
+                same = False
+            if not same:      # (copy2 keeps the mtime: a copy is made once per build of it)
+                partial = self.pch / f".{source.name}.{os.getpid()}"
+                shutil.copy2(source, partial)
+                os.chmod(partial, 0o644)
+                os.replace(partial, copy)
+        self.pch_map = {str(header): str(self.pch / header.name)}
 
     def protect(self):
         if not sandbox.ISOLATED:
@@ -311,7 +368,7 @@ class Slot:
         if sandbox.ISOLATED:
             self.protect()
         config = {"uid": uid, "tmp": str(self.cc if sandbox.ISOLATED else self.path),
-                  "sources": [str(self.src / "chapters")],
+                  "sources": [str(self.src / "chapters")], "pch": self.pch_map,
                   "bwrap": sandbox.isolation().bwrap}
         env = dict(os.environ, **{sandbox.SANDBOX_ENV: json.dumps(config)})
         result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs),
