@@ -236,6 +236,14 @@ class Slot:
         pch = self._pch_header()
         if pch:
             targets.append(PCH_TARGET)   # built here, as the instructor: never in the sandbox
+        # The given code of the student libraries (chapters/NN/given_*.cpp: no submission
+        # replaces it) is compiled here too, as the instructor, so that a submission compiles
+        # only its exercise files (the first one after setup.sh's prepare included: Gradescope).
+        for ch in chapters:
+            for given in sorted((self.src / "chapters" / ch.name).glob("given_*.cpp")):
+                obj = checks.object_path(self.build, f"wb_{ch.name}_student",
+                                         f"chapters/{ch.name}/{given.name}")
+                targets.append(str(obj.relative_to(self.build)))
         say(f"  building the reference side ({len(chapters)} chapter(s)) in {self.path} ...")
         self._run(["ninja", "-C", str(self.build), "-j", str(self.jobs), *targets],
                   "building the tests against the reference", progress=True)
