@@ -1,5 +1,6 @@
-"""Grading one submission: take its exercise files, build each chapter on its own, run every
-test in its own sandboxed process, and turn the outcomes into Gradescope's results.json."""
+"""Grading one submission: take its exercise files, build its chapters (one build that keeps
+going past a chapter that does not compile), run every test in its own sandboxed process, and
+turn the outcomes into Gradescope's results.json."""
 import json
 import os
 import time
@@ -110,6 +111,7 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
     slot.swap_in(sub_files)
     builder = sandbox.UserId() if sandbox.ISOLATED else None
     try:
+        to_build = []
         for ch in chosen:
             taken = [e.file for e in ch.exercises if (ch.name, e.file) in sub_files]
             tests = manifests.get(ch.name)
@@ -123,8 +125,13 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
             if not options.build_untouched and not attempted(ch, sub_files):
                 g.status = "not_attempted"
                 continue
-            say(f"  building {ch.name} ...")
-            ok, log = slot.build_student(ch, builder.uid if builder else None)
+            to_build.append(ch)
+        if to_build:
+            say(f"  building {', '.join(ch.name for ch in to_build)} ...")
+            built = slot.build_students(to_build, builder.uid if builder else None)
+        for ch in to_build:
+            g = grades[ch.name]
+            ok, log = built[ch.name]
             if not ok:
                 g.status, g.log = "compile_error", log
                 continue

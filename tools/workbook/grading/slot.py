@@ -13,9 +13,11 @@
       lock           flock'ed while a submission is being built here
 
 The reference side (test_NN_reference: the tests, the test support, the reference of every
-chapter) is built once, as the instructor. Then, per submission, the exercise files are
-restored to the skeleton, the submission's files swapped in, and test_NN_student built one
-chapter at a time; ninja recompiles only the files that changed. A slot may be kept between
+chapter; the student libraries' given code and precompiled header) is built once, as the
+instructor. Then, per submission, the exercise files are restored to the skeleton, the
+submission's files swapped in, and the test_NN_student of every attempted chapter built in one
+ninja run that keeps going past a chapter that does not compile (its log split by chapter);
+ninja recompiles only the files that changed. A slot may be kept between
 runs (--cache DIR; the Gradescope image keeps one built by setup.sh): it is re-synchronised
 with the instructor tree at the start of every run, so it is a cache and never a source of
 truth.
@@ -25,6 +27,7 @@ import fcntl
 import hashlib
 import json
 import os
+import re
 import shutil
 import stat
 import subprocess
@@ -172,6 +175,45 @@ def clean_log(log, slot):
         line = line.replace(str(slot.src) + "/", "").replace(str(slot.build) + "/", "build/")
         out.append(line)
     return "\n".join(out).strip()
+
+
+# A ninja step of a chapter's student side: its objects (wb_NN_name_student.dir/...), its
+# library (libwb_NN_name_student.a) and its test program (test_NN_name_student).
+STUDENT_STEP = re.compile(r"\b(?:lib)?(?:wb|test)_(\d\d_\w+?)_student\b")
+NINJA_STATUS = re.compile(r"^\[\d+/\d+\] ")
+
+
+def split_log(log, names):
+    """ninja's output of one run over several chapters, split by chapter. Without a terminal
+    ninja prints each step when it ends: its status line ("[3/40] Building CXX object ..."),
+    "FAILED: OUTPUTS" and the command if it failed, then all of its output. Returns
+    ({name: [lines of its steps]}, {names with a failed step}, ([other lines], whether a step
+    of no chapter failed))."""
+    logs = {name: [] for name in names}
+    failed, other, other_failed = set(), [], False
+    block = []
+
+    def flush():
+        nonlocal other_failed
+        if not block:
+            return
+        head = " ".join(block[:2])
+        found = STUDENT_STEP.search(head)
+        name = found.group(1) if found and found.group(1) in logs else None
+        broke = any(line.startswith("FAILED: ") for line in block[:2])
+        (logs[name] if name else other).extend(block)
+        if broke and name:
+            failed.add(name)
+        elif broke:
+            other_failed = True
+        block.clear()
+
+    for line in log.splitlines():
+        if NINJA_STATUS.match(line) or line.startswith("ninja: "):
+            flush()
+        block.append(line)
+    flush()
+    return logs, failed, (other, other_failed)
 
 
 class Slot:
@@ -370,22 +412,35 @@ class Slot:
         for (chapter, name), data in self.skeleton.items():
             write_if_changed(self.src / "chapters" / chapter / name, files.get((chapter, name), data))
 
-    def build_student(self, chapter, uid=None):
-        """Builds test_NN_student with the student's files compiled in the sandbox.
-        Returns (ok, cleaned log)."""
+    def build_students(self, chapters, uid=None):
+        """Builds test_NN_student of every chapter in `chapters` in one ninja run, the
+        student's files compiled in the sandbox: both cores stay busy across the chapters (one
+        run per chapter left one idle behind each chapter's slowest file and its link), and
+        -k 0 keeps a chapter that does not compile from stopping the others. Returns
+        {chapter name: (ok, cleaned log)}, each log holding the ninja steps of that chapter's
+        own files, library and program (split_log)."""
         if sandbox.ISOLATED:
             self.protect()
         config = {"uid": uid, "tmp": str(self.cc if sandbox.ISOLATED else self.path),
                   "sources": [str(self.src / "chapters")], "pch": self.pch_map,
                   "bwrap": sandbox.isolation().bwrap}
         env = dict(os.environ, **{sandbox.SANDBOX_ENV: json.dumps(config)})
-        result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs),
-                                 f"test_{chapter.name}_student"],
+        result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs), "-k", "0",
+                                 *[f"test_{ch.name}_student" for ch in chapters]],
                                 capture_output=True, text=True, env=env, errors="replace")
-        return result.returncode == 0, clean_log(result.stdout + result.stderr, self)
+        names = [ch.name for ch in chapters]
+        logs, failed, other = split_log(result.stdout + result.stderr, names)
+        if result.returncode != 0 and (not failed or other[1]):
+            failed = set(names)    # a failure of no chapter's own (the build itself): all
+        return {name: (name not in failed and self.student_program_of(name).is_file(),
+                       clean_log("\n".join(logs[name] + (other[0] if name in failed else [])), self))
+                for name in names}
 
     def student_program(self, chapter):
-        return self.build / f"test_{chapter.name}_student"
+        return self.student_program_of(chapter.name)
+
+    def student_program_of(self, name):
+        return self.build / f"test_{name}_student"
 
     def reference_program(self, chapter):
         return self.build / f"test_{chapter.name}_reference"
