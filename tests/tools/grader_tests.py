@@ -259,8 +259,8 @@ def cmd_case(args):
           f"results.json says which isolation ran: {iso.get('name')}")
     bwrap = bool(iso.get("bwrap"))
     context = json.loads((Path(args.out) / "context.json").read_text())
-    if name in ("g_reads_solutions", "i_includes_solutions", "m_reads_instructor_tree") \
-            and os.geteuid() != 0 and not bwrap:
+    if name in ("g_reads_solutions", "i_includes_solutions", "m_reads_instructor_tree",
+                "q_embeds_the_build") and os.geteuid() != 0 and not bwrap:
         print(f"  [skipped] {name}: only a grader running as root can run student code as "
               "another user")
         return finish()
@@ -351,6 +351,15 @@ def cmd_case(args):
         entry = next((t for t in data["tests"] if t["name"].startswith(first.name)), {})
         check(not any(b in entry.get("output", "") for b in body),
               "the compiler log shows nothing of the reference")
+    elif name == "q_embeds_the_build":
+        check(mine["status"] == "compile_error" and mine["points"] == 0,
+              f"{first.name} does not compile: the build's object cannot be embedded "
+              f"({mine['status']}, {mine['points']}/{mine['max_points']})")
+        entry = next((t for t in data["tests"] if t["name"].startswith(first.name)), {})
+        output = entry.get("output", "")
+        check("force.cpp.o" in output and any(w in output for w in ("not found", "No such file",
+                                                                    "Permission denied")),
+              "the assembler's message says it could not read the build's object")
     else:
         check(False, f"no expectation written for case {name}")
     return finish()
