@@ -40,6 +40,7 @@ if(WB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
         CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime
         ${WB_CCACHE_PROGRAM})
+    set(WB_CCACHE_LAUNCHER ON)
   endif()
 endif()
 # Precompiled Eigen (and GoogleTest) headers: the reference, the tests, the mutants and the
@@ -163,6 +164,13 @@ foreach(ch ${WB_CHAPTERS})
   add_library(wb_${ch}_student STATIC ${stu_src})
   target_link_libraries(wb_${ch}_student PUBLIC wb_${ch}_headers PRIVATE wb_student_warnings)
   wb_reuse_pch(wb_${ch}_student wb_pch_eigen_lenient)
+  if(WB_PCH AND WB_CCACHE_LAUNCHER)
+    # With the precompiled header a student's file compiles in 0.5-0.8 s; through ccache it
+    # took 1.6-1.9 s after an edit (ccache preprocesses the whole header set for its hash) and
+    # a hit cost as much as the compile, so the student's files compile without ccache (the
+    # compile command is otherwise the same, and the grading build has no ccache either).
+    set_target_properties(wb_${ch}_student PROPERTIES CXX_COMPILER_LAUNCHER "")
+  endif()
   if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions/${ch})
     add_library(wb_${ch}_reference STATIC ${ref_src})
     target_link_libraries(wb_${ch}_reference PUBLIC wb_${ch}_headers PRIVATE wb_warnings)
