@@ -15,9 +15,11 @@ files, or redefines functions the tests use.
   and results.json's extra_data.isolation say which ran ("bwrap+uid", "bwrap", "uid", "none"):
   - bubblewrap, where it can create its namespaces (tried once per run with a trivial bwrap
     as the sandbox user): the process sees only /usr, /etc and the /bin, /lib links, read-only,
-    plus what it needs. A compile sees the slot's chapters/ (read-only) and its own output
-    folder; a test sees its private folder (the program read-only, the report file writable,
-    its working folder and /tmp small tmpfs of 256 MiB). The instructor tree, the slot's
+    plus what it needs. A compile sees the slot's chapters/ (read-only), the precompiled
+    header of Eigen and the standard library the student's files compile with (read-only: a
+    root-owned copy in the slot's pch/, refused if anything but system headers went into it)
+    and its own output folder; a test sees its private folder (the program read-only, the
+    report file writable, its working folder and /tmp small tmpfs of 256 MiB). The instructor tree, the slot's
     solutions/, hidden tests and build, other users' files, the other students' submissions
     and the host's /tmp are not there at all. It has no network (its own network namespace:
     only a loopback of its own, so a server on the host's 127.0.0.1 cannot be reached), its own
@@ -25,7 +27,8 @@ files, or redefines functions the tests use.
   - as root, a throw-away user id per build and per test, in either case. Without bubblewrap
     (WB_GRADER_ISOLATION=uid forces this fallback; Gradescope's container may not allow user
     namespaces) it is the only layer: that uid cannot read solutions/, tests/hidden/,
-    tests/mutants/ or the build folder of the slot, so `#include "../../solutions/..."` fails
+    tests/mutants/ or the build folder of the slot (only the copy of the precompiled header
+    in pch/, which holds nothing of the workbook), so `#include "../../solutions/..."` fails
     and its content never reaches the compiler log. The instructor tree itself is closed by
     `grade` and `grade-all` before any student code runs: the parts the handout does not hold
     (solutions/, tests/hidden, tests/mutants, .git, sim/, bench/, demo/, build folders, anything
