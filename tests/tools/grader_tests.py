@@ -117,7 +117,43 @@ def cmd_prepare(args):
     proc = wb("grade", "--prepare-only", "--cache", args.cache, "--chapters",
               *numbers(graded_chapters()))
     check(proc.returncode == 0, "the reference side of every chapter builds in the cache")
+    check_pch_copy(Path(args.cache))
     return finish()
+
+
+def check_pch_copy(cache):
+    """The student's files compile with a precompiled header that the sandboxed compile reads
+    from a copy in the slot's pch/: only that header, readable by the sandbox's user, and
+    refused once anything but a system header has gone into it."""
+    from workbook.common import WorkbookError
+    from workbook.grading import checks, slot
+    pch = cache / "pch"
+    if not pch.is_dir():
+        print("  [skipped] no precompiled header for the student's files (-DWB_PCH=OFF)")
+        return
+    names = sorted(p.name for p in pch.iterdir())
+    check(names == ["cmake_pch.hxx", "cmake_pch.hxx.gch"],
+          f"the slot's pch/ holds the precompiled header and nothing else ({names})")
+    check(all(p.stat().st_mode & 0o777 == 0o644 and p.stat().st_uid == os.geteuid()
+              for p in pch.iterdir()) and pch.stat().st_mode & 0o777 == 0o755,
+          "it is readable by the sandbox's user and writable by the grader alone")
+    s = slot.Slot(cache)
+    header = s._pch_header()
+    real = checks.dependencies
+    planted = str(sorted((s.src / "chapters" / graded_chapters()[0].name).glob("*.h"))[0])
+
+    def with_a_workbook_file(build, objects):
+        return {k: v + [planted] for k, v in real(build, objects).items()}
+    checks.dependencies = with_a_workbook_file
+    try:
+        s.publish_pch(header)
+        refused = ""
+    except WorkbookError as e:
+        refused = str(e)
+    finally:
+        checks.dependencies = real
+    check("only system headers" in refused and not s.pch_map,
+          "a precompiled header that holds a file of the workbook is refused")
 
 
 class Server:
