@@ -1,5 +1,6 @@
-"""Grading one submission: take its exercise files, build each chapter on its own, run every
-test in its own sandboxed process, and turn the outcomes into Gradescope's results.json."""
+"""Grading one submission: take its exercise files, build its chapters (one build that keeps
+going past a chapter that does not compile), run every test in its own sandboxed process, and
+turn the outcomes into Gradescope's results.json."""
 import json
 import os
 import time
@@ -74,7 +75,8 @@ def check_objects(slot, chapter):
                for e in chapter.exercises]
     objects = [o for o in objects if o.is_file()]
     reasons = []
-    for obj, header in checks.includes_outside(slot.build, objects, slot.src / "chapters"):
+    # (the precompiled header's copy, pch/, shows among them only where GCC could not use it)
+    for obj, header in checks.includes_outside(slot.build, objects, [slot.src / "chapters", slot.pch]):
         shown = header.replace(str(slot.src) + "/", "")
         reasons.append(f"{Path(obj).name[:-2]} includes {shown}, which is not part of the "
                        "workbook you were given: include only your chapter's headers, "
@@ -109,6 +111,7 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
     slot.swap_in(sub_files)
     builder = sandbox.UserId() if sandbox.ISOLATED else None
     try:
+        to_build = []
         for ch in chosen:
             taken = [e.file for e in ch.exercises if (ch.name, e.file) in sub_files]
             tests = manifests.get(ch.name)
@@ -122,8 +125,13 @@ def build(sub_files, slot, chosen, manifests, options, box, say):
             if not options.build_untouched and not attempted(ch, sub_files):
                 g.status = "not_attempted"
                 continue
-            say(f"  building {ch.name} ...")
-            ok, log = slot.build_student(ch, builder.uid if builder else None)
+            to_build.append(ch)
+        if to_build:
+            say(f"  building {', '.join(ch.name for ch in to_build)} ...")
+            built = slot.build_students(to_build, builder.uid if builder else None)
+        for ch in to_build:
+            g = grades[ch.name]
+            ok, log = built[ch.name]
             if not ok:
                 g.status, g.log = "compile_error", log
                 continue

@@ -6,13 +6,18 @@
                      and the grader's own tests; as root only src/chapters and src/data are
                      readable by others
       build/         0700: configured for the graded chapters, -DWB_MUTANTS=OFF
+      pch/           0755: a copy of the student's files' precompiled header (Eigen and the
+                     standard library, nothing of the workbook: checked), which the sandboxed
+                     compile reads instead of the build's (the build stays closed to it)
       cc/            private temporary folders of the sandboxed compiles
       lock           flock'ed while a submission is being built here
 
 The reference side (test_NN_reference: the tests, the test support, the reference of every
-chapter) is built once, as the instructor. Then, per submission, the exercise files are
-restored to the skeleton, the submission's files swapped in, and test_NN_student built one
-chapter at a time; ninja recompiles only the files that changed. A slot may be kept between
+chapter; the student libraries' given code and precompiled header) is built once, as the
+instructor. Then, per submission, the exercise files are restored to the skeleton, the
+submission's files swapped in, and the test_NN_student of every attempted chapter built in one
+ninja run that keeps going past a chapter that does not compile (its log split by chapter);
+ninja recompiles only the files that changed. A slot may be kept between
 runs (--cache DIR; the Gradescope image keeps one built by setup.sh): it is re-synchronised
 with the instructor tree at the start of every run, so it is a cache and never a source of
 truth.
@@ -22,6 +27,7 @@ import fcntl
 import hashlib
 import json
 import os
+import re
 import shutil
 import stat
 import subprocess
@@ -40,6 +46,9 @@ SKIP_TOP = {".git", ".github", ".ci", "tools", "bench", "demo", "sim", "apps", "
 SKIP_PATHS = {"tests/tools", "tests/mutants", "tests/given", "tests/sim", "plots/out",
               "bench/out"}
 OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests may read
+# The precompiled header of the student's files (CMakeLists.txt), as CMake's Ninja generator
+# makes it: the build's CMakeFiles/TARGET.dir/cmake_pch.hxx and its .gch beside it.
+PCH_TARGET = "wb_pch_eigen_lenient"
 
 
 # The parts of the instructor tree a student may see (what the handout holds, `release`); the
@@ -168,6 +177,45 @@ def clean_log(log, slot):
     return "\n".join(out).strip()
 
 
+# A ninja step of a chapter's student side: its objects (wb_NN_name_student.dir/...), its
+# library (libwb_NN_name_student.a) and its test program (test_NN_name_student).
+STUDENT_STEP = re.compile(r"\b(?:lib)?(?:wb|test)_(\d\d_\w+?)_student\b")
+NINJA_STATUS = re.compile(r"^\[\d+/\d+\] ")
+
+
+def split_log(log, names):
+    """ninja's output of one run over several chapters, split by chapter. Without a terminal
+    ninja prints each step when it ends: its status line ("[3/40] Building CXX object ..."),
+    "FAILED: OUTPUTS" and the command if it failed, then all of its output. Returns
+    ({name: [lines of its steps]}, {names with a failed step}, ([other lines], whether a step
+    of no chapter failed))."""
+    logs = {name: [] for name in names}
+    failed, other, other_failed = set(), [], False
+    block = []
+
+    def flush():
+        nonlocal other_failed
+        if not block:
+            return
+        head = " ".join(block[:2])
+        found = STUDENT_STEP.search(head)
+        name = found.group(1) if found and found.group(1) in logs else None
+        broke = any(line.startswith("FAILED: ") for line in block[:2])
+        (logs[name] if name else other).extend(block)
+        if broke and name:
+            failed.add(name)
+        elif broke:
+            other_failed = True
+        block.clear()
+
+    for line in log.splitlines():
+        if NINJA_STATUS.match(line) or line.startswith("ninja: "):
+            flush()
+        block.append(line)
+    flush()
+    return logs, failed, (other, other_failed)
+
+
 class Slot:
     def __init__(self, path=None, jobs=2):
         self.temporary = path is None
@@ -175,6 +223,8 @@ class Slot:
         self.path.mkdir(parents=True, exist_ok=True)
         os.chmod(self.path, 0o711 if sandbox.ISOLATED else 0o700)
         self.src, self.build, self.cc = self.path / "src", self.path / "build", self.path / "cc"
+        self.pch = self.path / "pch"
+        self.pch_map = {}    # the build's precompiled header -> its copy in pch/ (publish_pch)
         self.jobs = jobs
         self.skeleton = {}
         self._digests = {}   # reference program -> (its mtime, its sha256 prefix)
@@ -225,9 +275,66 @@ class Slot:
             self._run(args, "configuring the grading build")
         os.chmod(self.build, 0o700)
         targets = [f"test_{ch.name}_reference" for ch in chapters]
-        say(f"  building the reference side ({len(targets)} chapter(s)) in {self.path} ...")
+        pch = self._pch_header()
+        if pch:
+            targets.append(PCH_TARGET)   # built here, as the instructor: never in the sandbox
+        # The given code of the student libraries (chapters/NN/given_*.cpp: no submission
+        # replaces it) is compiled here too, as the instructor, so that a submission compiles
+        # only its exercise files (the first one after setup.sh's prepare included: Gradescope).
+        for ch in chapters:
+            for given in sorted((self.src / "chapters" / ch.name).glob("given_*.cpp")):
+                obj = checks.object_path(self.build, f"wb_{ch.name}_student",
+                                         f"chapters/{ch.name}/{given.name}")
+                targets.append(str(obj.relative_to(self.build)))
+        say(f"  building the reference side ({len(chapters)} chapter(s)) in {self.path} ...")
         self._run(["ninja", "-C", str(self.build), "-j", str(self.jobs), *targets],
                   "building the tests against the reference", progress=True)
+        self.publish_pch(pch)
+
+    def _pch_header(self):
+        """The build's precompiled header of the student's files (cmake_pch.hxx), or None when
+        the build has none (-DWB_PCH=OFF)."""
+        header = self.build / "CMakeFiles" / f"{PCH_TARGET}.dir" / "cmake_pch.hxx"
+        return header if header.is_file() else None
+
+    def publish_pch(self, header):
+        """Copies the student's precompiled header (`header` and its .gch) into pch/, where the
+        sandboxed compile may read it: the compile's -include of the build's header is pointed
+        at the copy (sandbox.compile_main). Refused unless everything that went into it is a
+        system header (Eigen, the standard library): the sandbox must learn nothing of the
+        workbook from it."""
+        self.pch_map = {}
+        if header is None:
+            return
+        gch = header.with_name(header.name + ".gch")
+        rel = str(gch.relative_to(self.build))
+        deps = checks.dependencies(self.build, [gch]).get(rel)
+        if not gch.is_file() or deps is None:
+            raise WorkbookError(f"the precompiled header {rel} was not built, or ninja has no "
+                                "record of what went into it (a problem of the instructor tree)")
+        inside = [d for d in deps if not d.startswith(checks.SYSTEM_INCLUDES)
+                  and Path(d if d.startswith("/") else self.build / d).resolve().parent
+                  != header.parent]
+        if inside:
+            raise WorkbookError(f"the student's precompiled header {rel} holds {inside[0]}: only "
+                                "system headers (Eigen, the standard library) may go into it, "
+                                f"since the grading sandbox reads it (CMakeLists.txt, {PCH_TARGET})")
+        self.pch.mkdir(exist_ok=True)
+        os.chmod(self.pch, 0o755)
+        for source in (header, gch):
+            copy = self.pch / source.name
+            st = source.stat()
+            try:
+                kept = copy.stat()
+                same = (kept.st_size, kept.st_mtime_ns) == (st.st_size, st.st_mtime_ns)
+            except OSError:
+                same = False
+            if not same:      # (copy2 keeps the mtime: a copy is made once per build of it)
+                partial = self.pch / f".{source.name}.{os.getpid()}"
+                shutil.copy2(source, partial)
+                os.chmod(partial, 0o644)
+                os.replace(partial, copy)
+        self.pch_map = {str(header): str(self.pch / header.name)}
 
     def protect(self):
         if not sandbox.ISOLATED:
@@ -305,22 +412,35 @@ class Slot:
         for (chapter, name), data in self.skeleton.items():
             write_if_changed(self.src / "chapters" / chapter / name, files.get((chapter, name), data))
 
-    def build_student(self, chapter, uid=None):
-        """Builds test_NN_student with the student's files compiled in the sandbox.
-        Returns (ok, cleaned log)."""
+    def build_students(self, chapters, uid=None):
+        """Builds test_NN_student of every chapter in `chapters` in one ninja run, the
+        student's files compiled in the sandbox: both cores stay busy across the chapters (one
+        run per chapter left one idle behind each chapter's slowest file and its link), and
+        -k 0 keeps a chapter that does not compile from stopping the others. Returns
+        {chapter name: (ok, cleaned log)}, each log holding the ninja steps of that chapter's
+        own files, library and program (split_log)."""
         if sandbox.ISOLATED:
             self.protect()
         config = {"uid": uid, "tmp": str(self.cc if sandbox.ISOLATED else self.path),
-                  "sources": [str(self.src / "chapters")],
+                  "sources": [str(self.src / "chapters")], "pch": self.pch_map,
                   "bwrap": sandbox.isolation().bwrap}
         env = dict(os.environ, **{sandbox.SANDBOX_ENV: json.dumps(config)})
-        result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs),
-                                 f"test_{chapter.name}_student"],
+        result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs), "-k", "0",
+                                 *[f"test_{ch.name}_student" for ch in chapters]],
                                 capture_output=True, text=True, env=env, errors="replace")
-        return result.returncode == 0, clean_log(result.stdout + result.stderr, self)
+        names = [ch.name for ch in chapters]
+        logs, failed, other = split_log(result.stdout + result.stderr, names)
+        if result.returncode != 0 and (not failed or other[1]):
+            failed = set(names)    # a failure of no chapter's own (the build itself): all
+        return {name: (name not in failed and self.student_program_of(name).is_file(),
+                       clean_log("\n".join(logs[name] + (other[0] if name in failed else [])), self))
+                for name in names}
 
     def student_program(self, chapter):
-        return self.build / f"test_{chapter.name}_student"
+        return self.student_program_of(chapter.name)
+
+    def student_program_of(self, name):
+        return self.build / f"test_{name}_student"
 
     def reference_program(self, chapter):
         return self.build / f"test_{chapter.name}_reference"
