@@ -22,7 +22,7 @@ void Simulator::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen:
   } else {
     add_spring_forces(springs_, q.data(), a.data());
   }
-  add_anchor_forces(q, a);
+  add_anchor_forces(anchors_, q, a);
   a = a.cwiseProduct(w3_);  // 0 at the pinned coordinates (anchored or not)
   if (damping_term_) a -= scene_.damping * v;
 }

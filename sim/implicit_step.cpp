@@ -71,7 +71,7 @@ void Simulator::implicit_step() {
   // The anchors: their forces into f_, and their dt^2 k I into the diagonal block of each free
   // anchored vertex (its slot p in the unknowns u), written by add(p, dt^2 k).
   const auto add_anchors = [&](const Unknowns& u, auto&& add) {
-    add_anchor_forces(q_, f_);
+    add_anchor_forces(anchors_, q_, f_);
     for (const Anchor& a : anchors_) {
       const int p = u.slot_of_vertex[static_cast<std::size_t>(a.vertex)];
       if (p >= 0) add(p, dt2 * a.k);
@@ -92,9 +92,8 @@ void Simulator::implicit_step() {
           scene_.hessian == Hessian::projected ? assemble_projected_stiffness(q_, mesh.E, mesh.l0, mesh.k)
                                                : assemble_stiffness(q_, mesh.E, mesh.l0, mesh.k);
       f_ = assemble_forces(q_, mesh.E, mesh.l0, mesh.k);
-      add_anchor_forces(q_, f_);
-      for (const Anchor& a : anchors_)
-        for (int c = 0; c < 3; ++c) K.coeffRef(3 * a.vertex + c, 3 * a.vertex + c) -= a.k;
+      add_anchor_forces(anchors_, q_, f_);
+      add_anchor_stiffness(anchors_, K);
       s.generic_A = s.generic_P * (s.generic_M - dt2 * K) * s.generic_P.transpose();
     } else {
       s.cgs.B = BlockCsr(springs_, s.cgs.u);

@@ -144,11 +144,6 @@ void Simulator::set_anchors(const std::vector<Anchor>& anchors) {
   anchors_.assign(anchors.begin(), anchors.end());  // no allocation once the capacity is there
 }
 
-void Simulator::add_anchor_forces(const Eigen::VectorXd& q, Eigen::VectorXd& f) const {
-  for (const Anchor& a : anchors_)
-    f.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
-}
-
 // ---------------------------------------------------------------------------------------------
 // The step driver
 // ---------------------------------------------------------------------------------------------

@@ -53,16 +53,16 @@ Dynamics mesh_dynamics(const Scene& scene, const std::vector<Anchor>& anchors) {
     const Mesh& mesh = scene.mesh;
     out = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene.g);
     if (scene.damping != 0) out -= scene.damping * m3.cwiseProduct(v);
-    for (const Anchor& a : anchors) out.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
+    add_anchor_forces(anchors, q, out);
     out.array() *= mask.array();
   };
   const auto K = [scene, anchors, mask](const VectorXd& q, MatrixXd& out) {
     const Mesh& mesh = scene.mesh;
-    out = MatrixXd(scene.hessian == Hessian::projected
-                       ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                       : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k));
-    for (const Anchor& a : anchors) out.block<3, 3>(3 * a.vertex, 3 * a.vertex).diagonal().array() -= a.k;
-    out = mask.asDiagonal() * out;
+    Eigen::SparseMatrix<double> Ks = scene.hessian == Hessian::projected
+                                         ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                         : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
+    add_anchor_stiffness(anchors, Ks);
+    out = mask.asDiagonal() * MatrixXd(Ks);
   };
   return Dynamics(m3, f, K, [scene](const VectorXd& q) { return mesh_potential_energy(scene, q); });
 }
@@ -150,15 +150,6 @@ void Simulation::set_anchors(const std::vector<Anchor>& anchors) {
   if (dynamics_) dynamics_ = std::make_shared<const Dynamics>(mesh_dynamics(scene_, anchors_));
 }
 
-// An anchor is a spring to a point that never moves: its force k (x* - x_i) on i, and its
-// block -k I of K at (i, i).
-void Simulation::add_anchors(const VectorXd& q, VectorXd& f, Eigen::SparseMatrix<double>& K) const {
-  for (const Anchor& a : anchors_) {
-    f.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
-    for (int c = 0; c < 3; ++c) K.coeffRef(3 * a.vertex + c, 3 * a.vertex + c) -= a.k;
-  }
-}
-
 bool Simulation::any_spring_compressed(const VectorXd& q) const {
   const Mesh& mesh = scene_.mesh;
   for (Eigen::Index j = 0; j < mesh.springs(); ++j)
@@ -228,7 +219,8 @@ MeshState Simulation::step(const MeshState& s) {
   VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
                gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
   Eigen::SparseMatrix<double> K = stiffness(s.q);
-  add_anchors(s.q, f, K);
+  add_anchor_forces(anchors_, s.q, f);  // outside springs to points (wb/scene.h)
+  add_anchor_stiffness(anchors_, K);
   check_step_matrix(s.q, K, steps_taken_ + 1);
   MeshState next = scene_.pinned.size() > 0
                        ? reduced_step(s.q, s.v, M_step_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)

@@ -76,7 +76,6 @@ class Simulation {
 
  private:
   Eigen::SparseMatrix<double> stiffness(const VectorXd& q) const;
-  void add_anchors(const VectorXd& q, VectorXd& f, Eigen::SparseMatrix<double>& K) const;
   bool any_spring_compressed(const VectorXd& q) const;
   void check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<double>& K, long step);
   MeshState explicit_step(const MeshState& s);

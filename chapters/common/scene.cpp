@@ -50,6 +50,16 @@ void validate_scene(const Scene& scene) {
   require_non_negative("damping alpha", scene.damping);
 }
 
+void add_anchor_forces(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
+                       Eigen::VectorXd& f) {
+  for (const Anchor& a : anchors) f.segment<3>(3 * a.vertex) += a.k * (a.target - q.segment<3>(3 * a.vertex));
+}
+
+void add_anchor_stiffness(const std::vector<Anchor>& anchors, Eigen::SparseMatrix<double>& K) {
+  for (const Anchor& a : anchors)
+    for (int c = 0; c < 3; ++c) K.coeffRef(3 * a.vertex + c, 3 * a.vertex + c) -= a.k;
+}
+
 Scene::Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
              double damping_, Hessian hessian_)
     : mesh(std::move(mesh_)), pinned(std::move(pinned_)), g(g_), dt(dt_), damping(damping_),

@@ -8,6 +8,7 @@
 #include "wb/mesh.h"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -74,6 +75,13 @@ struct Anchor {
 /// Throws std::invalid_argument unless every anchor's vertex is in [0, n), its target finite
 /// and its stiffness > 0.
 void validate_anchors(long n, const std::vector<Anchor>& anchors);
+
+/// f += k (x* - x_i) on each anchored vertex i (eq. 6.4 for a spring whose other end never
+/// moves). q and f are 3n-vectors; allocates nothing.
+void add_anchor_forces(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
+                       Eigen::VectorXd& f);
+/// K's block (i, i) -= k I for each anchor (eq. 6.5 for the same spring). K is 3n x 3n.
+void add_anchor_stiffness(const std::vector<Anchor>& anchors, Eigen::SparseMatrix<double>& K);
 
 /// The vertex indices of the grid_cloth(nx, ny, ...) corners (i, j) = (0, ny-1) and
 /// (nx-1, ny-1): the two corners of the edge y = height, where a hanging cloth is pinned.

@@ -170,7 +170,6 @@ class Simulator {
   mutable double stable_dt_ = -1, omega_ = -1;
 
   void accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a);
-  void add_anchor_forces(const Eigen::VectorXd& q, Eigen::VectorXd& f) const;  // f += k (x* - x_i)
   double explicit_step();      // returns T after the step
   double rk4_nystrom_step();   // RK4 without velocity stages, fused passes; returns T
   void implicit_step();
