@@ -23,7 +23,7 @@ wb_all_libraries(reference wb_sim_textbook_kernels)
 # implicit step's systems in implicit_systems.h.
 add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.cpp
             implicit_step.cpp newton_safeguard.cpp spectrum.cpp sparse_system.cpp multigrid.cpp
-            stability.cpp adaptive.cpp)
+            adaptive.cpp)
 target_include_directories(wb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wb_sim PUBLIC wb_core PRIVATE ${wb_sim_textbook_kernels} wb_warnings)
 

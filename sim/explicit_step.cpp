@@ -1,6 +1,6 @@
 // The fast simulator's explicit steps (chapters 3-4): the acceleration and forward Euler,
 // symplectic Euler, Heun and RK4 (RK4 without damping and stiffness: rk4_nystrom.cpp).
-#include "wb/sim/simulator.h"
+#include "fast_kernels.h"
 #include "implicit_systems.h"
 
 namespace wb::sim {
@@ -10,31 +10,33 @@ namespace wb::sim {
 // ---------------------------------------------------------------------------------------------
 
 // a = M^-1 f(q, v) at the free coordinates, 0 at the pinned ones (their inverse mass is 0).
-void Simulator::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a) {
+void FastKernels::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a) {
   if (gravity_term_)
     a = mg3_;  // the force of gravity, m g, to which the springs' forces add
   else
     a.setZero();
   if (imp_) {  // Skips::stiffness off: assemble K too, as code that always builds f and K does
-    imp_->cgs.assemble(springs_, scene_.hessian, scene_.dt * scene_.dt, q.data(), a.data());
+    imp_->cgs.assemble(springs_, setup_.hessian, setup_.dt * setup_.dt, q.data(), a.data());
   } else if (linear_) {
     add_linear_spring_forces(springs_, q.data(), a.data());
   } else {
     add_spring_forces(springs_, q.data(), a.data());
   }
-  add_anchor_forces(anchors_, q, a);
+  add_anchor_forces(*anchors_, q, a);
   a = a.cwiseProduct(w3_);  // 0 at the pinned coordinates (anchored or not)
-  if (damping_term_) a -= scene_.damping * v;
+  if (damping_term_) a -= setup_.damping * v;
 }
 
 // ---------------------------------------------------------------------------------------------
 // One explicit step
 // ---------------------------------------------------------------------------------------------
 
-double Simulator::explicit_step() {
-  const double h = scene_.dt;
-  Eigen::VectorXd &q = q_, &v = v_;
-  switch (scene_.integrator) {
+void FastKernels::explicit_step(long step, const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
+                                Eigen::VectorXd& v) {
+  steps_ = step - 1;
+  anchors_ = &anchors;
+  const double h = setup_.dt;
+  switch (setup_.integrator) {
     case Integrator::forward_euler:  // (eq. 3.4)
       accel(q, v, a1_);
       q += h * v;
@@ -79,7 +81,7 @@ double Simulator::explicit_step() {
         // v + c h a_i, so the stage positions follow from q, v and the a_i directly. Without
         // the stiffness (Skips::stiffness on) and anchors this is rk4_nystrom_step, fused into
         // 4 passes.
-        if (!imp_ && anchors_.empty()) return rk4_nystrom_step();
+        if (!imp_ && anchors.empty()) return rk4_nystrom_step(q, v);
         accel(q, v, a1_);
         qt_ = q + (h / 2) * v;
         accel(qt_, v, a2_);
@@ -93,7 +95,6 @@ double Simulator::explicit_step() {
       break;
     case Integrator::linearly_implicit: break;
   }
-  return kinetic();
 }
 
 }  // namespace wb::sim

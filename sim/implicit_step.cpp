@@ -1,7 +1,8 @@
-// The fast simulator's linearly-implicit step (chapters 6-7): the solver trial of
+// The fast kernels' linearly-implicit step (chapters 6-7), as the driver's three stages
+// (wb/step_driver.h): assemble, factorise, solve. Around them: the solver trial of
 // Solver::automatic, the generic path (Skips::pattern off), assembly through the indices found
-// once, LDL^T or CG, and CG's fall-back to LDL^T.
-#include "wb/sim/simulator.h"
+// once, LDL^T or CG, and CG's fall-back to LDL^T (solve asks the driver for the step again).
+#include "fast_kernels.h"
 #include "implicit_systems.h"
 
 #include "wb/step_check.h"
@@ -21,186 +22,213 @@ namespace wb::sim {
 using namespace detail;
 
 // ---------------------------------------------------------------------------------------------
-// The check of the step's matrix (wb/step_check.h, as chapter 7's driver does it)
+// Solver::automatic's trial, and the phases' times
 // ---------------------------------------------------------------------------------------------
 
-// LDL^T solves an indefinite system without complaint, and the step it gives gains energy
-// (with the exact Hessian, compressed springs make (1 + dt alpha) M - dt^2 K indefinite): the
-// signs of D, a pass over 3n numbers after the factorisation, say so before the step is taken.
-void Simulator::check_pivots(bool factorised, const Eigen::VectorXd& D) const {
-  const StepMatrixPivots pivots = step_matrix_pivots(D, factorised);
-  if (!pivots.positive_definite())
-    throw IndefiniteStep(steps_ + 1, scene_.dt, pivots,
-                         scene_.pinned.size() > 0 ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
+void FastKernels::phase(double& total) {
+  if (!setup_.time_phases) return;
+  const Clock::time_point now = Clock::now();
+  total += std::chrono::duration<double>(now - phase_start_).count();
+  phase_start_ = now;
+}
+
+// The trial: 3 steps each of LDL^T, CG with the scene's preconditioner, CG with the other.
+void FastKernels::choose_solver(const Eigen::VectorXd& q) {
+  Implicit& s = *imp_;
+  trial_ = setup_.solver == Solver::automatic && steps_ < 9;
+  if (trial_) trial_start_ = Clock::now();
+  if (!trial_ || s.cg_failed) return;
+  solver_ = steps_ < 3 ? Solver::ldlt : Solver::cg;
+  s.use_other = steps_ >= 6;
+  if (steps_ == 0 && s.cg_built && !s.constant) {
+    // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
+    // and are kept) built from the first step's matrix, as for a scene that names it, rather
+    // than at the trial's seventh step. (f_ is zeroed by assemble: the forces written here go.)
+    s.cgs.assemble(springs_, setup_.hessian, setup_.dt * setup_.dt, q.data(), f_.data());
+    s.cg.prepare(s.cgs.B);
+    s.cg_other.prepare(s.cgs.B);
+  }
+}
+
+// After the solve: the energy safeguard, and the trial step's time (keeping the fastest solver,
+// LDL^T when CG failed, after the ninth).
+void FastKernels::finish_step(Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  if (setup_.max_newton_iterations > 1) newton_safeguard(q, v);
+  if (!trial_) return;
+  Implicit& s = *imp_;
+  double& best = s.trial[steps_ / 3];
+  best = std::min(best, since(trial_start_));
+  if (steps_ == 8) {
+    const int pick = s.cg_failed ? 0 : static_cast<int>(std::min_element(s.trial, s.trial + 3) - s.trial);
+    solver_ = pick == 0 ? Solver::ldlt : Solver::cg;
+    s.use_other = pick == 2;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
-// One linearly-implicit step
+// Stage 1: assemble f and the values of A
 // ---------------------------------------------------------------------------------------------
 
-void Simulator::implicit_step() {
+void FastKernels::assemble(long step, const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v) {
   Implicit& s = *imp_;
-  const double dt = scene_.dt, dt2 = dt * dt;
-  const bool timed = scene_.time_phases;
-  Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
-  const auto phase = [&](double& total) {
-    if (!timed) return;
-    const Clock::time_point t1 = Clock::now();
-    total += std::chrono::duration<double>(t1 - t0).count();
-    t0 = t1;
-  };
-  Solver solver = solver_;
-  if (scene_.solver == Solver::automatic && steps_ < 9 && !s.cg_failed) {
-    // the trial: 3 steps each of LDL^T, CG with the scene's preconditioner, CG with the other
-    solver = steps_ < 3 ? Solver::ldlt : Solver::cg;
-    s.use_other = steps_ >= 6;
-    if (steps_ == 0 && s.cg_built && !s.constant) {
-      // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
-      // and are kept) built from the first step's matrix, as for a scene that names it, rather
-      // than at the trial's seventh step. (f_ is zeroed below: the forces assembled here go.)
-      s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
-      s.cg.prepare(s.cgs.B);
-      s.cg_other.prepare(s.cgs.B);
-    }
-  }
-  solver_ = solver;
+  steps_ = step - 1;
+  anchors_ = &anchors;
+  const double dt = setup_.dt, dt2 = dt * dt;
+  if (setup_.time_phases) phase_start_ = Clock::now();
+  choose_solver(q);
+  if (setup_.max_newton_iterations > 1) energy_before_ = energy(q, v).total(), q_old_ = q, v_old_ = v;
   // A linear scene's A, factorised once, holds while no anchor changes it: an anchored step,
   // and the first step after the last one, assemble and factorise A as any scene does.
-  const bool constant = s.constant && anchors_.empty() && !s.constant_stale;
-  s.constant_stale = s.constant && !anchors_.empty();
+  constant_ = s.constant && anchors.empty() && !s.constant_stale;
+  s.constant_stale = s.constant && !anchors.empty();
   // The anchors: their forces into f_, and their dt^2 k I into the diagonal block of each free
   // anchored vertex (its slot p in the unknowns u), written by add(p, dt^2 k).
   const auto add_anchors = [&](const Unknowns& u, auto&& add) {
-    add_anchor_forces(anchors_, q_, f_);
-    for (const Anchor& a : anchors_) {
+    add_anchor_forces(anchors, q, f_);
+    for (const Anchor& a : anchors) {
       const int p = u.slot_of_vertex[static_cast<std::size_t>(a.vertex)];
       if (p >= 0) add(p, dt2 * a.k);
     }
   };
 
   f_.setZero();
-  if (s.generic) {
-    // Skips::pattern off: the pattern is found again every step. LDL^T: what most course
-    // code does, and the chapters' own functions do (chapter 6's triplets, setFromTriplets,
-    // chapter 7's reduction, SimplicialLDLT::compute); CG: its block pattern rebuilt (sorting
-    // every row) before the values are written.
-    if (solver == Solver::ldlt) {
-      // the textbook kernels of the stage: chapter 6's assembly (eq. 6.4, 6.5: triplets,
-      // setFromTriplets), the anchors, and P (M_step - dt^2 K) P^T with chapter 7's P
-      const Mesh& mesh = scene_.mesh;
-      Eigen::SparseMatrix<double> K =
-          scene_.hessian == Hessian::projected ? assemble_projected_stiffness(q_, mesh.E, mesh.l0, mesh.k)
-                                               : assemble_stiffness(q_, mesh.E, mesh.l0, mesh.k);
-      f_ = assemble_forces(q_, mesh.E, mesh.l0, mesh.k);
-      add_anchor_forces(anchors_, q_, f_);
-      add_anchor_stiffness(anchors_, K);
-      s.generic_A = s.generic_P * (s.generic_M - dt2 * K) * s.generic_P.transpose();
-    } else {
-      s.cgs.B = BlockCsr(springs_, s.cgs.u);
-      s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
-      add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
-    }
-    if (gravity_term_)
-      f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
-    phase(times_.assembly);
-    if (solver == Solver::ldlt) {
-      s.generic_ldlt.compute(s.generic_A);  // ordering + symbolic + numeric, every step
-      check_pivots(s.generic_ldlt.info() == Eigen::Success, s.generic_ldlt.vectorD());
-      phase(times_.factorisation);
-      s.natural.gather(m3_, v_, f_, dt);
-      s.natural.x = s.generic_ldlt.solve(s.natural.b);
-      s.natural.scatter(q_, v_, dt);
-      s.residual = -1;
-    } else {
-      s.active_cg().set_preconditioner(s.cgs.B);
-      phase(times_.factorisation);
-      s.cgs.gather(m3_, v_, f_, dt);
-      const int it = s.active_cg().solve(s.cgs.B, s.cgs.b, s.cgs.x, scene_.cg_tolerance, scene_.cg_max_iterations);
-      if (it < 0)
-        throw std::runtime_error("linearly-implicit step: CG failed (M - dt^2 K is not positive "
-                                 "definite, or no convergence)");
-      times_.iterations += it;
-      s.cgs.scatter(q_, v_, dt);
-      s.residual = s.active_cg().relative_residual();
-    }
-    phase(times_.solve);
-    return;
-  }
-
-  // 1. assembly: f and the values of A through the indices found once (or, for a linear
-  //    scene, f only: A was factorised at construction).
-  if (constant) {
-    add_linear_spring_forces(springs_, q_.data(), f_.data());
-  } else if (solver == Solver::ldlt) {
-    s.ldl.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
+  if (s.generic && solver_ == Solver::ldlt) {
+    // Skips::pattern off, LDL^T: what most course code does, and the chapters' own functions
+    // do: chapter 6's assembly (eq. 6.4, 6.5: triplets, setFromTriplets), the anchors, and
+    // P (M_step - dt^2 K) P^T with chapter 7's P.
+    const Mesh& mesh = setup_.mesh;
+    Eigen::SparseMatrix<double> K =
+        setup_.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                             : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
+    f_ = assemble_forces(q, mesh.E, mesh.l0, mesh.k);
+    add_anchor_forces(anchors, q, f_);
+    add_anchor_stiffness(anchors, K);
+    s.generic_A = s.generic_P * (s.generic_M - dt2 * K) * s.generic_P.transpose();
+  } else if (s.generic) {  // CG: its block pattern rebuilt (sorting every row) first
+    s.cgs.B = BlockCsr(springs_, s.cgs.u);
+    s.cgs.assemble(springs_, setup_.hessian, dt2, q.data(), f_.data());
+    add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
+  } else if (constant_) {  // f only: A was factorised at construction
+    add_linear_spring_forces(springs_, q.data(), f_.data());
+  } else if (solver_ == Solver::ldlt) {  // the values of A through the indices found once
+    s.ldl.assemble(springs_, setup_.hessian, dt2, q.data(), f_.data());
     add_anchors(s.ldl.u, [&](int p, double c) { s.ldl.add_diagonal(p, c); });
   } else {
-    s.cgs.assemble(springs_, scene_.hessian, dt2, q_.data(), f_.data());
+    s.cgs.assemble(springs_, setup_.hessian, dt2, q.data(), f_.data());
     add_anchors(s.cgs.u, [&](int p, double c) { s.cgs.add_diagonal(p, c); });
   }
   if (gravity_term_)
     f_ += mg3_;  // 0 at the pinned coordinates, which the solve never reads
   phase(times_.assembly);
+}
 
-  if (solver == Solver::ldlt) {
-    // 2. numeric factorisation only (the ordering and analysis were done once)
-    if (!constant) {
+// ---------------------------------------------------------------------------------------------
+// Stage 2: factorise (LDL^T: numerically only, the ordering and analysis were done once)
+// ---------------------------------------------------------------------------------------------
+
+std::optional<StepMatrixPivots> FastKernels::factorise() {
+  Implicit& s = *imp_;
+  std::optional<StepMatrixPivots> pivots;
+  if (s.generic && solver_ == Solver::ldlt) {
+    s.generic_ldlt.compute(s.generic_A);  // ordering + symbolic + numeric, every step
+    pivots = step_matrix_pivots(s.generic_ldlt.vectorD(), s.generic_ldlt.info() == Eigen::Success);
+  } else if (s.generic) {
+    s.active_cg().set_preconditioner(s.cgs.B);
+  } else if (solver_ == Solver::ldlt) {
+    if (constant_) {
+      pivots = s.constant_pivots;
+    } else {
       s.ldlt.refactorise(s.ldl.B.A);
-      check_pivots(s.ldlt.info() == Eigen::Success, s.ldlt.pivots());
+      pivots = step_matrix_pivots(s.ldlt.pivots(), s.ldlt.info() == Eigen::Success);
     }
-    phase(times_.factorisation);
-    // 3. solve, in the slots' order (the permutation and the reduction in one gather)
-    s.ldl.gather(m3_, v_, f_, dt);
-    s.ldl.x = s.ldlt.solve(s.ldl.b);
-    s.ldl.scatter(q_, v_, dt);
+  } else {
+    s.cg_preconditioned = true;
+    if (!constant_) {
+      try {
+        s.active_cg().set_preconditioner(s.cgs.B);
+      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite:
+        s.cg_preconditioned = false;          // handled in solve, as CG's own failure is
+      }
+    }
+  }
+  phase(times_.factorisation);
+  return pivots;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 3: solve, in the slots' order (the permutation and the reduction in one gather)
+// ---------------------------------------------------------------------------------------------
+
+bool FastKernels::solve(Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  Implicit& s = *imp_;
+  const double dt = setup_.dt;
+  if (solver_ == Solver::ldlt) {
+    if (s.generic) {
+      s.natural.gather(m3_, v, f_, dt);
+      s.natural.x = s.generic_ldlt.solve(s.natural.b);
+      s.natural.scatter(q, v, dt);
+    } else {
+      s.ldl.gather(m3_, v, f_, dt);
+      s.ldl.x = s.ldlt.solve(s.ldl.b);
+      s.ldl.scatter(q, v, dt);
+    }
     s.residual = -1;  // computed on demand by last_residual()
     phase(times_.solve);
-  } else {
-    PreconditionedCG& cg = s.active_cg();
-    bool preconditioned = true;
-    if (!constant) {
-      try {
-        cg.set_preconditioner(s.cgs.B);
-      } catch (const std::runtime_error&) {  // multigrid's coarsest matrix is indefinite:
-        preconditioned = false;               // handled below, as CG's own failure is
-      }
-    }
-    phase(times_.factorisation);
-    int it = -1;  // stays -1 when CG fails or could not be preconditioned
-    if (preconditioned && s.cgs.u.identity() && scene_.skips.reduction) {
-      // Nothing pinned: the unknowns are the coordinates, so CG runs on v itself (warm start
-      // from v^t, the answer v^{t+1}); no gather, no scatter.
-      s.cgs.b = m3_.cwiseProduct(v_) + dt * f_;
-      s.cgs.x = v_;  // kept in case CG fails and the step is taken again
-      it = cg.solve(s.cgs.B, s.cgs.b, v_, scene_.cg_tolerance, scene_.cg_max_iterations);
-      if (it >= 0) q_ += dt * v_;
-      else v_ = s.cgs.x;
-    } else if (preconditioned) {
-      s.cgs.gather(m3_, v_, f_, dt);
-      it = cg.solve(s.cgs.B, s.cgs.b, s.cgs.x, scene_.cg_tolerance, scene_.cg_max_iterations);
-      if (it >= 0) s.cgs.scatter(q_, v_, dt);
-    }
-    s.residual = cg.relative_residual();
-    phase(times_.solve);
-    if (it < 0 && !std::isfinite(s.residual))  // f or v no longer finite: the state diverged
-      throw Diverged(name(scene_.integrator), steps_ + 1, dt, std::numeric_limits<double>::infinity());
-    if (it < 0) {
-      // M - dt^2 K is not positive definite (with the exact Hessian, a compressed spring makes
-      // it so) or CG did not converge: the automatic choice falls back to LDL^T for good.
-      if (scene_.solver == Solver::automatic && s.ldl_built) {
-        solver_ = Solver::ldlt;
-        s.cg_failed = true;
-        implicit_step();
-        return;
-      }
-      throw std::runtime_error(
-          "linearly-implicit step " + std::to_string(steps_ + 1) +
-          ": CG failed (M - dt^2 K is not positive definite, or no convergence in " +
-          std::to_string(scene_.cg_max_iterations) +
-          " iterations); with compressed springs use Hessian::projected, or the LDLT solver");
-    }
-    times_.iterations += it;
+  } else if (!solve_cg(q, v)) {
+    return false;
   }
+  finish_step(q, v);
+  return true;
+}
+
+// CG (the multigrid, block-Jacobi or Jacobi preconditioned), and its fall-back to LDL^T.
+bool FastKernels::solve_cg(Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  Implicit& s = *imp_;
+  const double dt = setup_.dt;
+  PreconditionedCG& cg = s.active_cg();
+  int it = -1;  // stays -1 when CG fails or could not be preconditioned
+  if (s.generic) {
+    s.cgs.gather(m3_, v, f_, dt);
+    it = cg.solve(s.cgs.B, s.cgs.b, s.cgs.x, setup_.cg_tolerance, setup_.cg_max_iterations);
+    if (it < 0)
+      throw std::runtime_error("linearly-implicit step: CG failed (M - dt^2 K is not positive "
+                               "definite, or no convergence)");
+    s.cgs.scatter(q, v, dt);
+  } else if (s.cg_preconditioned && s.cgs.u.identity() && setup_.skips.reduction) {
+    // Nothing pinned: the unknowns are the coordinates, so CG runs on v itself (warm start
+    // from v^t, the answer v^{t+1}); no gather, no scatter.
+    s.cgs.b = m3_.cwiseProduct(v) + dt * f_;
+    s.cgs.x = v;  // kept in case CG fails and the step is taken again
+    it = cg.solve(s.cgs.B, s.cgs.b, v, setup_.cg_tolerance, setup_.cg_max_iterations);
+    if (it >= 0) q += dt * v;
+    else v = s.cgs.x;
+  } else if (s.cg_preconditioned) {
+    s.cgs.gather(m3_, v, f_, dt);
+    it = cg.solve(s.cgs.B, s.cgs.b, s.cgs.x, setup_.cg_tolerance, setup_.cg_max_iterations);
+    if (it >= 0) s.cgs.scatter(q, v, dt);
+  }
+  s.residual = cg.relative_residual();
+  phase(times_.solve);
+  if (it < 0 && !std::isfinite(s.residual))  // f or v no longer finite: the state diverged
+    throw Diverged(name(setup_.integrator), steps_ + 1, dt, std::numeric_limits<double>::infinity());
+  if (it < 0) {
+    // M - dt^2 K is not positive definite (with the exact Hessian, a compressed spring makes
+    // it so) or CG did not converge: the automatic choice falls back to LDL^T for good, and
+    // the driver takes the step again (q, v unchanged).
+    if (setup_.solver == Solver::automatic && s.ldl_built) {
+      solver_ = Solver::ldlt;
+      s.cg_failed = true;
+      return false;
+    }
+    throw std::runtime_error(
+        "linearly-implicit step " + std::to_string(steps_ + 1) +
+        ": CG failed (M - dt^2 K is not positive definite, or no convergence in " +
+        std::to_string(setup_.cg_max_iterations) +
+        " iterations); with compressed springs use Hessian::projected, or the LDLT solver");
+  }
+  times_.iterations += it;
+  return true;
 }
 
 }  // namespace wb::sim

@@ -1,13 +1,14 @@
 // Private to sim/: the linear systems of the implicit step (the unknowns' slots, the values
 // of A = (1 + dt alpha) M - dt^2 K written through indices found once, for LDL^T and for CG),
-// and Simulator::Implicit, the implicit step's state. Included by the simulator's sources only.
+// and FastKernels::Implicit, the implicit step's state. Included by the simulator's sources only.
 #pragma once
 
-#include "wb/sim/simulator.h"
+#include "fast_kernels.h"
 
 #include <Eigen/SparseCholesky>
 
 #include <chrono>
+#include <optional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -189,7 +190,7 @@ class OrderedLDLT
 // The implicit step's state
 // ---------------------------------------------------------------------------------------------
 
-struct Simulator::Implicit {
+struct FastKernels::Implicit {
   bool ldl_built = false, cg_built = false, generic = false;
   detail::LdlSystem ldl;  // AMD-ordered slots, upper triangle: for LDL^T
   detail::CgSystem cgs;   // natural slots, 3x3 blocks: for CG (and the K of explicit runs, skip off)
@@ -198,6 +199,8 @@ struct Simulator::Implicit {
   bool constant = false;  // linear scene: A assembled and factorised once
   bool constant_stale = false;  // anchored steps changed A: assemble and factorise it again
   double residual = 0;    // CG's relative residual; -1: LDL^T's, computed on demand
+  std::optional<StepMatrixPivots> constant_pivots;  // the linear scene's A, factorised once
+  bool cg_preconditioned = true;  // this step's CG could be preconditioned
   // The generic path (Skips::pattern off): LDL^T on the chapters' assembly (chapter 6's
   // triplets, chapter 7's P) with a full SimplicialLDLT::compute (ordering, analysis,
   // factorisation) every step; CG with its block pattern rebuilt every step.

@@ -1,6 +1,6 @@
 // RK4 in its Runge-Kutta-Nystrom form, fused into four passes over the coordinates, compiled
 // for SSE2 and for AVX (chosen at run time).
-#include "wb/sim/simulator.h"
+#include "fast_kernels.h"
 
 #include <type_traits>
 
@@ -146,17 +146,17 @@ bool cpu_has_avx() {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-// Simulator::rk4_nystrom_step: the dispatch
+// FastKernels::rk4_nystrom_step: the dispatch
 // ---------------------------------------------------------------------------------------------
 
 // RK4 in its Runge-Kutta-Nystrom form (eq. 4.3 with a force independent of v, as the branch of
 // explicit_step below), each stage's vector arithmetic in ONE pass over the coordinates: the
 // pass after a force evaluation turns f into a_i = M^-1 f + g, zeroes f for the next
 // evaluation and writes the next stage position; the last one updates q and v from a_1..a_4
-// and sums the kinetic energy for the divergence check. No temporaries, no separate zeroing,
-// inverse-mass or gravity passes: 12 arrays written per step. Returns T = 1/2 v^T M v after
-// the step. f_ is zero on entry and on exit.
-double Simulator::rk4_nystrom_step() {
+// (and sums the kinetic energy, which the driver's divergence test computes again: one dot
+// product). No temporaries, no separate zeroing, inverse-mass or gravity passes: 12 arrays
+// written per step. f_ is zero on entry and on exit.
+void FastKernels::rk4_nystrom_step(Eigen::VectorXd& q, Eigen::VectorXd& v) {
   const SpringSet& springs = springs_;
   const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
   const auto nonlinear = [&springs](const double* x, double* f) { add_spring_forces(springs, x, f); };
@@ -164,15 +164,17 @@ double Simulator::rk4_nystrom_step() {
     constexpr bool G = decltype(gravity)::value;
 #ifdef WB_SIM_AVX_DISPATCH
     if (cpu_has_avx())
-      return rk4_nystrom_avx<G>(q_.size(), scene_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
-                                q_.data(), v_.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(),
+      return rk4_nystrom_avx<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+                                q.data(), v.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(),
                                 forces);
 #endif
-    return rk4_nystrom<G>(q_.size(), scene_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
-                          q_.data(), v_.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(), forces);
+    return rk4_nystrom<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+                          q.data(), v.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(), forces);
   };
-  if (gravity_term_) return linear_ ? run(std::true_type{}, linear) : run(std::true_type{}, nonlinear);
-  return linear_ ? run(std::false_type{}, linear) : run(std::false_type{}, nonlinear);
+  if (gravity_term_ && linear_) run(std::true_type{}, linear);
+  else if (gravity_term_) run(std::true_type{}, nonlinear);
+  else if (linear_) run(std::false_type{}, linear);
+  else run(std::false_type{}, nonlinear);
 }
 
 }  // namespace wb::sim

@@ -1,13 +1,11 @@
-// The fast simulator's spectrum: omega_max of the start state by Lanczos, and the stable step
-// bound of an explicit integrator that follows from it.
-#include "wb/sim/simulator.h"
-#include "wb/sim/stability.h"
+// The fast kernels' spectrum: omega_max of the scene linearised at q by Lanczos (the driver
+// turns it into the stable step bound of an explicit integrator, wb/step_driver.h).
+#include "fast_kernels.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace wb::sim {
 
@@ -15,18 +13,17 @@ namespace wb::sim {
 // omega_max by Lanczos
 // ---------------------------------------------------------------------------------------------
 
-double Simulator::max_frequency() const {
-  if (omega_ >= 0) return omega_;
+double FastKernels::max_frequency(const Eigen::VectorXd& q) const {
   // Lanczos on W^1/2 (d2V/dq2) W^1/2, W = M^-1 with 0 at the pinned coordinates: its largest
   // eigenvalue is omega_max^2 of the scene linearised at the start state.
-  const Eigen::Index N = q_.size();
+  const Eigen::Index N = q.size();
   const Eigen::VectorXd s = w3_.cwiseSqrt();
   const auto apply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
     const Eigen::VectorXd z = s.cwiseProduct(x);
     y.setZero(N);
     for (int j = 0; j < springs_.size(); ++j) {
       double fa[3], H[6];
-      spring_force_and_hessian(springs_, j, q_start_.data(), scene_.hessian, fa, H);
+      spring_force_and_hessian(springs_, j, q.data(), setup_.hessian, fa, H);
       const int a = 3 * springs_.a[static_cast<std::size_t>(j)];
       const int b = 3 * springs_.b[static_cast<std::size_t>(j)];
       for (int r = 0; r < 3; ++r) {
@@ -64,21 +61,7 @@ double Simulator::max_frequency() const {
     if (i + 1 < k) T(i, i + 1) = T(i + 1, i) = beta[i];
   }
   const double lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(T).eigenvalues().maxCoeff();
-  omega_ = std::sqrt(std::max(lambda, 0.0));
-  return omega_;
-}
-
-// ---------------------------------------------------------------------------------------------
-// The stable step bound
-// ---------------------------------------------------------------------------------------------
-
-double Simulator::stable_dt_bound() const {
-  if (stable_dt_ >= 0) return stable_dt_;
-  if (!is_explicit(scene_.integrator)) return stable_dt_ = std::numeric_limits<double>::infinity();
-  const double w = max_frequency();
-  if (w == 0) return stable_dt_ = std::numeric_limits<double>::infinity();
-  stable_dt_ = stable_step_of_mode(scene_.integrator, Oscillator{w * w, scene_.damping}, 1e3 / w);
-  return stable_dt_;
+  return std::sqrt(std::max(lambda, 0.0));
 }
 
 }  // namespace wb::sim

@@ -5,12 +5,15 @@
 #include "runge_kutta.h"
 #include "springs_3d.h"
 
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
 #include <cmath>
-
-#include <limits>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace wb {
 
@@ -73,7 +76,7 @@ MeshState rest_state(const Scene& scene) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Simulation: M, (1 + dt alpha) M and P once; f, K (and the check of the step matrix) each step
+// The chapters' functions as the driver's kernels
 // ---------------------------------------------------------------------------------------------
 
 namespace {
@@ -91,146 +94,153 @@ Method chapter_method(Integrator integrator) {
   throw std::invalid_argument(std::string(name(integrator)) + " is not an explicit integrator");
 }
 
-}  // namespace
-
-Simulation::Simulation(const Scene& scene)
-    : scene_(scene), ldlt_(std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>()) {
-  validate_scene(scene_);
-  if (is_explicit(scene_.integrator)) {  // chapter 3's or 4's step: no M, no P
-    method_ = chapter_method(scene_.integrator);
-    dynamics_ = std::make_shared<const Dynamics>(mesh_dynamics(scene_));
-    workspace_ = std::make_shared<Workspace>(3 * scene_.mesh.vertices(), method_.stages);
-    return;
-  }
-  M_ = mass_matrix(scene_.mesh.m);
-  // f_d = -alpha M v taken implicitly: ((1 + dt alpha) M - dt^2 K) v+ = M v + dt f is the
-  // exercise's step (eq. 6.7) with M_step = (1 + dt alpha) M and f + f_d for f.
-  M_step_ = (1 + scene_.dt * scene_.damping) * M_;
-  if (scene_.pinned.size() > 0)
-    P_ = selection_matrix(static_cast<int>(scene_.mesh.vertices()), scene_.pinned);
+bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Anchor& x, const Anchor& y) {
+    return x.vertex == y.vertex && x.target == y.target && x.k == y.k;
+  });
 }
 
-VectorXd Simulation::free_force(const VectorXd& q) const {
-  const Mesh& mesh = scene_.mesh;
-  const VectorXd f =
-      assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene_.g);
-  if (scene_.pinned.size() == 0) return f;
-  return P_.size() > 0 ? VectorXd(P_ * f)  // (an explicit integrator's driver made no P)
-                       : VectorXd(selection_matrix(static_cast<int>(mesh.vertices()), scene_.pinned) * f);
+Eigen::SparseMatrix<double> scene_stiffness(const Scene& scene, const VectorXd& q) {
+  const Mesh& mesh = scene.mesh;
+  return scene.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                             : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
 }
 
-Eigen::SparseMatrix<double> Simulation::stiffness(const VectorXd& q) const {
-  const Mesh& mesh = scene_.mesh;
-  return scene_.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                                              : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
-}
-
-// The step's matrix, factorised once more with its pattern analysed once, must be positive
-// definite: LDL^T solves an indefinite one without complaint, and that step gains energy. With
-// every spring stretched (l >= l0), and always with the projected Hessian, -K is positive
-// semi-definite and there is nothing to check.
-void Simulation::check_step_matrix(const VectorXd& q, const Eigen::SparseMatrix<double>& K,
-                                   long step) {
-  if (scene_.hessian == Hessian::projected || !any_spring_compressed(q)) return;
-  const double dt = scene_.dt;
-  const bool pinned = scene_.pinned.size() > 0;
-  const Eigen::SparseMatrix<double> A =
-      pinned ? Eigen::SparseMatrix<double>(P_ * (M_step_ - dt * dt * K) * P_.transpose())
-             : Eigen::SparseMatrix<double>(M_step_ - dt * dt * K);
-  if (A.nonZeros() != analysed_nonzeros_) ldlt_->analyzePattern(A), analysed_nonzeros_ = A.nonZeros();
-  ldlt_->factorize(A);
-  const StepMatrixPivots pivots = step_matrix_pivots(*ldlt_);
-  if (!pivots.positive_definite())
-    throw IndefiniteStep(step, dt, pivots, pinned ? "P (M - dt^2 K) P^T" : "M - dt^2 K");
-}
-
-void Simulation::set_anchors(const std::vector<Anchor>& anchors) {
-  validate_anchors(scene_.mesh.vertices(), anchors);
-  anchors_ = anchors;
-  if (dynamics_) dynamics_ = std::make_shared<const Dynamics>(mesh_dynamics(scene_, anchors_));
-}
-
-bool Simulation::any_spring_compressed(const VectorXd& q) const {
-  const Mesh& mesh = scene_.mesh;
+bool any_spring_compressed(const Mesh& mesh, const VectorXd& q) {
   for (Eigen::Index j = 0; j < mesh.springs(); ++j)
     if (spring_length(q.segment<3>(3 * mesh.E(j, 0)), q.segment<3>(3 * mesh.E(j, 1))) < mesh.l0[j])
       return true;
   return false;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Explicit integrators: chapter 3's and 4's steps on the scene's equations of motion
-// ---------------------------------------------------------------------------------------------
-
-MeshState Simulation::explicit_step(const MeshState& s) {
-  State y(s.q, s.v);
-  method_.step(*dynamics_, scene_.dt, y, *workspace_);
-  ++steps_taken_;
-  if (y.q.size() != s.q.size() || y.v.size() != s.v.size() || !y.q.allFinite() || !y.v.allFinite())
-    throw Diverged(method_.name, steps_taken_, scene_.dt, stable_dt_bound());
-  return {y.q, y.v};
-}
-
-namespace {
-
-// omega_max^2 of the scene at rest: the largest eigenvalue of W^1/2 (-K) W^1/2 (W = M^-1, 0 at
-// the pins) by power iteration on chapter 6's K.
-double max_frequency(const Scene& scene) {
-  const Mesh& mesh = scene.mesh;
-  const Eigen::SparseMatrix<double> K = assemble_stiffness(flatten(mesh.X), mesh.E, mesh.l0, mesh.k);
-  VectorXd w(3 * mesh.vertices());
-  for (Eigen::Index i = 0; i < mesh.vertices(); ++i) w.segment<3>(3 * i).setConstant(1 / std::sqrt(mesh.m[i]));
-  for (Eigen::Index p = 0; p < scene.pinned.size(); ++p) w.segment<3>(3 * scene.pinned[p]).setZero();
-  VectorXd x = w.unaryExpr([](double wi) { return wi > 0 ? 1.0 : 0.0; });
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] *= 1 + 0.3 * std::sin(1.7 * static_cast<double>(i));
-  double lambda = 0;
-  for (int it = 0; it < 500 && x.norm() > 0; ++it) {
-    x.normalize();
-    const VectorXd y = -(w.asDiagonal() * (K * (w.asDiagonal() * x)));
-    lambda = x.dot(y);
-    x = y;
+// M, (1 + dt alpha) M and P once; f and K each step; the check's LDL^T with its pattern
+// analysed once. An explicit integrator: the scene as equations of motion, made again when the
+// anchors change.
+class TextbookKernels final : public StepKernels {
+ public:
+  explicit TextbookKernels(const Scene& scene) : scene_(scene) {
+    validate_scene(scene_);
+    if (is_explicit(scene_.integrator)) {  // chapter 3's or 4's step: no M, no P
+      method_ = chapter_method(scene_.integrator);
+      dynamics_ = std::make_unique<Dynamics>(mesh_dynamics(scene_));
+      workspace_ = std::make_unique<Workspace>(3 * scene_.mesh.vertices(), method_.stages);
+      return;
+    }
+    M_ = mass_matrix(scene_.mesh.m);
+    // f_d = -alpha M v taken implicitly: ((1 + dt alpha) M - dt^2 K) v+ = M v + dt f is the
+    // exercise's step (eq. 6.7) with M_step = (1 + dt alpha) M and f + f_d for f.
+    M_step_ = (1 + scene_.dt * scene_.damping) * M_;
+    if (scene_.pinned.size() > 0)
+      P_ = selection_matrix(static_cast<int>(scene_.mesh.vertices()), scene_.pinned);
   }
-  return std::sqrt(std::max(lambda, 0.0));
-}
+
+  const Scene& scene() const override { return scene_; }
+
+  void explicit_step(long, const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) override {
+    if (!same_anchors(anchors, anchors_))
+      anchors_ = anchors, dynamics_ = std::make_unique<Dynamics>(mesh_dynamics(scene_, anchors_));
+    State y(q, v);
+    method_.step(*dynamics_, scene_.dt, y, *workspace_);
+    q = std::move(y.q), v = std::move(y.v);
+  }
+
+  // f: the springs (eq. 6.4), gravity, the damping and the anchors; K (eq. 6.5) with the anchors.
+  void assemble(long, const std::vector<Anchor>& anchors, const VectorXd& q,
+                const VectorXd& v) override {
+    const Mesh& mesh = scene_.mesh;
+    f_ = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene_.g) -
+         scene_.damping * (M_ * v);
+    K_ = scene_stiffness(scene_, q);
+    add_anchor_forces(anchors, q, f_);  // outside springs to points (wb/scene.h)
+    add_anchor_stiffness(anchors, K_);
+    compressed_ = scene_.hessian == Hessian::exact && any_spring_compressed(mesh, q);
+  }
+
+  // With every spring stretched (l >= l0), and always with the projected Hessian, -K is
+  // positive semi-definite and there is nothing to check; else the step's matrix is factorised
+  // once more (the exercise solves what it is given) for the signs of D.
+  std::optional<StepMatrixPivots> factorise() override {
+    if (!compressed_) return std::nullopt;
+    const double dt = scene_.dt;
+    const Eigen::SparseMatrix<double> A =
+        P_.size() > 0 ? Eigen::SparseMatrix<double>(P_ * (M_step_ - dt * dt * K_) * P_.transpose())
+                      : Eigen::SparseMatrix<double>(M_step_ - dt * dt * K_);
+    if (A.nonZeros() != analysed_nonzeros_) ldlt_.analyzePattern(A), analysed_nonzeros_ = A.nonZeros();
+    ldlt_.factorize(A);
+    return step_matrix_pivots(ldlt_);
+  }
+
+  bool solve(VectorXd& q, VectorXd& v) override {
+    MeshState next = P_.size() > 0 ? reduced_step(q, v, M_step_, K_, f_, P_, scene_.dt)  // (eq. 7.4, 7.5)
+                                   : linearly_implicit_step(q, v, M_step_, K_, f_, scene_.dt);  // (eq. 6.7)
+    q = std::move(next.q), v = std::move(next.v);
+    return true;
+  }
+
+  // omega_max^2 at q: the largest eigenvalue of W^1/2 (-K) W^1/2 (W = M^-1, 0 at the pins) by
+  // power iteration on chapter 6's K. 0 (no bound) while the student's stiffness is to write.
+  double max_frequency(const VectorXd& q) const override {
+    const Mesh& mesh = scene_.mesh;
+    Eigen::SparseMatrix<double> K;
+    try {
+      K = scene_stiffness(scene_, q);
+    } catch (const NotImplemented&) {
+      return 0;
+    }
+    VectorXd w(3 * mesh.vertices());
+    for (Eigen::Index i = 0; i < mesh.vertices(); ++i) w.segment<3>(3 * i).setConstant(1 / std::sqrt(mesh.m[i]));
+    for (Eigen::Index p = 0; p < scene_.pinned.size(); ++p) w.segment<3>(3 * scene_.pinned[p]).setZero();
+    VectorXd x = w.unaryExpr([](double wi) { return wi > 0 ? 1.0 : 0.0; });
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] *= 1 + 0.3 * std::sin(1.7 * static_cast<double>(i));
+    double lambda = 0;
+    for (int it = 0; it < 500 && x.norm() > 0; ++it) {
+      x.normalize();
+      const VectorXd y = -(w.asDiagonal() * (K * (w.asDiagonal() * x)));
+      lambda = x.dot(y);
+      x = y;
+    }
+    return std::sqrt(std::max(lambda, 0.0));
+  }
+
+ private:
+  Scene scene_;
+  Eigen::SparseMatrix<double> M_, M_step_, P_;  ///< M, (1 + dt alpha) M, P (empty: nothing pinned)
+  VectorXd f_;
+  Eigen::SparseMatrix<double> K_;
+  bool compressed_ = false;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::Index analysed_nonzeros_ = -1;
+  // an explicit integrator's: the scene as equations of motion (with these anchors), the method
+  std::vector<Anchor> anchors_;
+  std::unique_ptr<Dynamics> dynamics_;
+  Method method_;
+  std::unique_ptr<Workspace> workspace_;
+};
 
 }  // namespace
 
-double Simulation::stable_dt_bound() const {
-  const double infinity = std::numeric_limits<double>::infinity();
-  if (!is_explicit(scene_.integrator) || scene_.damping != 0) return infinity;
-  if (scene_.integrator == Integrator::forward_euler || scene_.integrator == Integrator::heun) return 0;
-  const double factor = scene_.integrator == Integrator::symplectic_euler ? 2 : 2 * std::sqrt(2.0);
-  try {
-    return factor / max_frequency(scene_);
-  } catch (const NotImplemented&) {  // a student's assemble_stiffness still to write: no bound
-    return infinity;
-  }
+std::unique_ptr<StepKernels> textbook_kernels(const Scene& scene) {
+  return std::make_unique<TextbookKernels>(scene);
 }
 
 // ---------------------------------------------------------------------------------------------
-// The step
+// Simulation: the driver on the chapters' kernels
 // ---------------------------------------------------------------------------------------------
 
+Simulation::Simulation(const Scene& scene) : StepDriver(textbook_kernels(scene)) {}
+
 MeshState Simulation::step(const MeshState& s) {
-  const Mesh& mesh = scene_.mesh;
-  require_size("state q", s.q.size(), 3 * mesh.vertices());
-  require_size("state v", s.v.size(), 3 * mesh.vertices());
-  if (dynamics_) return explicit_step(s);
-  VectorXd f = assemble_forces(s.q, mesh.E, mesh.l0, mesh.k) +
-               gravity_forces(s.q, mesh.m, scene_.g) - scene_.damping * (M_ * s.v);
-  Eigen::SparseMatrix<double> K = stiffness(s.q);
-  add_anchor_forces(anchors_, s.q, f);  // outside springs to points (wb/scene.h)
-  add_anchor_stiffness(anchors_, K);
-  check_step_matrix(s.q, K, steps_taken_ + 1);
-  MeshState next = scene_.pinned.size() > 0
-                       ? reduced_step(s.q, s.v, M_step_, K, f, P_, scene_.dt)  // (eq. 7.4, 7.5)
-                       : linearly_implicit_step(s.q, s.v, M_step_, K, f, scene_.dt);  // (eq. 6.7)
-  ++steps_taken_;
-  if (next.q.size() != s.q.size() || next.v.size() != s.v.size() || !next.q.allFinite() ||
-      !next.v.allFinite())
-    throw Diverged("linearly-implicit Euler", steps_taken_, scene_.dt,
-                   std::numeric_limits<double>::infinity());
+  MeshState next = s;
+  StepDriver::step(next.q, next.v);
   return next;
+}
+
+VectorXd Simulation::free_force(const VectorXd& q) const {
+  const Scene& s = scene();
+  const Mesh& mesh = s.mesh;
+  const VectorXd f = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, s.g);
+  if (s.pinned.size() == 0) return f;
+  return selection_matrix(static_cast<int>(mesh.vertices()), s.pinned) * f;
 }
 
 std::vector<MeshState> Simulation::run(const MeshState& start, int steps, int every) {

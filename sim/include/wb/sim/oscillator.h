@@ -7,6 +7,7 @@
 // Here y is ordered (q, v); chapter 2 stacks it as (v, q).
 #pragma once
 
+#include "wb/mode_stability.h"
 #include "wb/sim/simulator.h"
 
 #include <Eigen/Core>
@@ -15,66 +16,11 @@
 
 namespace wb::sim {
 
-struct Oscillator {
-  double w2;          ///< w^2 = k/m > 0
-  double alpha = 0;   ///< damping rate >= 0
-  double accel(double q, double v) const { return -w2 * q - alpha * v; }
-};
-
-/// One step of `integrator` on the oscillator, y = (q, v) in place. linearly_implicit is
-/// backward Euler here (the force is linear, so the linearisation is exact; chapter 3 eq. 3.8).
-inline void oscillator_step(Integrator integrator, const Oscillator& o, double h, double& q,
-                            double& v) {
-  switch (integrator) {
-    case Integrator::forward_euler: {
-      const double a = o.accel(q, v);
-      q += h * v;
-      v += h * a;
-      return;
-    }
-    case Integrator::symplectic_euler:
-      v += h * o.accel(q, v);
-      q += h * v;
-      return;
-    case Integrator::linearly_implicit:
-      v = (v - h * o.w2 * q) / (1 + h * o.alpha + h * h * o.w2);
-      q += h * v;
-      return;
-    case Integrator::heun: {
-      const double a1 = o.accel(q, v);
-      const double qt = q + h * v, vt = v + h * a1;
-      const double a2 = o.accel(qt, vt);
-      q += h / 2 * (v + vt);
-      v += h / 2 * (a1 + a2);
-      return;
-    }
-    case Integrator::rk4: {
-      const double a1 = o.accel(q, v);
-      const double q2 = q + h / 2 * v, v2 = v + h / 2 * a1;
-      const double a2 = o.accel(q2, v2);
-      const double q3 = q + h / 2 * v2, v3 = v + h / 2 * a2;
-      const double a3 = o.accel(q3, v3);
-      const double q4 = q + h * v3, v4 = v + h * a3;
-      const double a4 = o.accel(q4, v4);
-      q += h / 6 * (v + 2 * v2 + 2 * v3 + v4);
-      v += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
-      return;
-    }
-  }
-}
-
-/// The step matrix S of `integrator` at step h: y+ = S y, y = (q, v). Found by stepping the
-/// two unit vectors once, so it is exactly the scalar step's map.
-inline Eigen::Matrix2d step_matrix(Integrator integrator, const Oscillator& o, double h) {
-  Eigen::Matrix2d S;
-  for (int c = 0; c < 2; ++c) {
-    double q = c == 0 ? 1 : 0, v = c == 1 ? 1 : 0;
-    oscillator_step(integrator, o, h, q, v);
-    S(0, c) = q;
-    S(1, c) = v;
-  }
-  return S;
-}
+/// The oscillator, one integrator's step on it and its step matrix live in wb/mode_stability.h
+/// (the drivers' stable step bound uses them too).
+using wb::Oscillator;
+using wb::oscillator_step;
+using wb::step_matrix;
 
 /// The exact flow of the undamped spring over h: q(t+h) = q cos wh + v/w sin wh, ...
 inline Eigen::Matrix2d exact_propagator(double w, double h) {

@@ -30,9 +30,9 @@
 #include "wb/sim/sparse_system.h"
 #include "wb/sim/springs.h"
 #include "wb/step_check.h"
+#include "wb/step_driver.h"
 
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 
 #include <limits>
 #include <memory>
@@ -101,7 +101,11 @@ struct PhaseTimes {
   long newton = 0;           ///< extra Newton iterations of the energy safeguard, summed
 };
 
-class Simulator {
+class FastKernels;  // sim/fast_kernels.h (private)
+
+/// A scene on the fast kernels: the workbook's step driver (wb/step_driver.h, the one chapter
+/// 7's wb::Simulation is on the chapters' functions), holding the state.
+class Simulator : public StepDriver {
  public:
   /// Starts at rest (the mesh's X, v = 0). Throws std::invalid_argument for a scene
   /// validate_scene refuses and for settings out of range.
@@ -119,66 +123,35 @@ class Simulator {
 
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& v() const { return v_; }
-  /// Sets the state (3n each); the velocities of pinned vertices are set to 0.
+  /// Sets the state (3n each); the velocities of pinned vertices are set to 0. The stable step
+  /// bound linearises the scene there, and the divergence bound is set from its energy.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   MeshEnergy energy() const;
 
-  /// The anchors the next steps include (replacing the previous ones; {} removes them): each
-  /// adds k (x* - x_i) to f and, in the implicit step, -k I to K at (i, i), i.e. dt^2 k I to
-  /// the diagonal block of vertex i in (1 + dt alpha) M - dt^2 K. An anchor on a pinned vertex
-  /// does nothing. Not in energy() (an outside force). Throws std::invalid_argument for an
-  /// anchor out of range, and with the energy safeguard (max_newton_iterations > 1), whose
-  /// line search knows only the scene's own energy.
-  void set_anchors(const std::vector<Anchor>& anchors);
-  const std::vector<Anchor>& anchors() const { return anchors_; }
-
-  /// The largest stable time step of this explicit integrator on the scene linearised at the
-  /// start state (omega_max by Lanczos on M^-1 K): 2/omega (symplectic Euler),
-  /// 2 sqrt 2 / omega (RK4), with damping the bound of the top mode; infinite for the
-  /// linearly-implicit step. Computed on first use.
-  double stable_dt_bound() const;
-  /// omega_max of the start state (Lanczos, at most 120 iterations).
-  double max_frequency() const;
+  // set_anchors (the driver's): each anchor adds k (x* - x_i) to f and, in the implicit step,
+  // -k I to K at (i, i), i.e. dt^2 k I to the diagonal block of vertex i in
+  // (1 + dt alpha) M - dt^2 K. An anchor on a pinned vertex does nothing. Not in energy() (an
+  // outside force). Refused with the energy safeguard (max_newton_iterations > 1), whose line
+  // search knows only the scene's own energy.
+  //
+  // stable_dt_bound (the driver's): the scene linearised at the start state, omega_max by
+  // Lanczos on M^-1 K (at most 120 iterations), with damping the bound of the top mode.
 
   /// Which stages this scene built and which it skips, one per line.
   std::string stages() const;
-  const Setup& scene() const { return scene_; }
-  const PhaseTimes& times() const { return times_; }
-  void reset_times() { times_ = PhaseTimes{}; }
-  Solver solver_in_use() const { return solver_; }
+  const Setup& scene() const;
+  const PhaseTimes& times() const;
+  void reset_times();
+  Solver solver_in_use() const;
   /// "LDLT", "CG, block-Jacobi", "CG, multigrid", "CG, Jacobi" (what the steps now use).
   std::string solver_description() const;
   /// Relative residual |b - A x| / |b| of the last implicit solve.
   double last_residual() const;
-  long steps_taken() const { return steps_; }
-  int vertices() const { return static_cast<int>(scene_.mesh.vertices()); }
+  int vertices() const { return static_cast<int>(q_.size() / 3); }
 
  private:
-  struct Implicit;
-  Setup scene_;
-  SpringSet springs_;  // the mesh's springs as arrays, the kernels' layout
-  Eigen::VectorXd q_, v_, q_start_;
-  Eigen::VectorXd m3_, w3_, g3_, mg3_;  // per dof: mass, inverse mass (0 at pinned), g and m g (0 at pinned)
-  Eigen::VectorXd a1_, a2_, a3_, a4_, qt_, vt_, f_;
-  bool gravity_term_ = true, damping_term_ = true, linear_ = false;
-  Solver solver_ = Solver::ldlt;
-  std::unique_ptr<Implicit> imp_;
-  std::vector<Anchor> anchors_;
-  PhaseTimes times_;
-  long steps_ = 0;
-  double energy_limit_ = std::numeric_limits<double>::infinity();
-  mutable double stable_dt_ = -1, omega_ = -1;
-
-  void accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a);
-  double explicit_step();      // returns T after the step
-  double rk4_nystrom_step();   // RK4 without velocity stages, fused passes; returns T
-  void implicit_step();
-  /// Throws wb::IndefiniteStep unless the step matrix's LDL^T (its pivots D) is positive definite.
-  void check_pivots(bool factorised, const Eigen::VectorXd& D) const;
-  double kinetic() const;      // T = 1/2 v^T M v
-  void check_divergence(double T);
-  void newton_safeguard(double energy_before);
-  Eigen::VectorXd q_old_, v_old_, du_, xt_;  // the energy safeguard's vectors
+  FastKernels* fast_;  // the driver's kernels (owned by it)
+  Eigen::VectorXd q_, v_;
 };
 
 /// A scene's masses and gravity per coordinate (3n each, q's order), as every integrator of the

@@ -1,11 +1,11 @@
-#include "wb/sim/stability.h"
+#include "wb/mode_stability.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace wb::sim {
+namespace wb {
 
 double spectral_radius(Integrator integrator, const Oscillator& o, double h) {
   const Eigen::Matrix2d S = step_matrix(integrator, o, h);
@@ -44,4 +44,4 @@ double bisect_largest_stable(const std::function<bool(double)>& stable, double l
   return lo;
 }
 
-}  // namespace wb::sim
+}  // namespace wb
