@@ -27,7 +27,7 @@ endforeach()
 # The demo's step (demo/src: its cloth and both sets of kernels), natively; the same source
 # compiled to WebAssembly by demo/build.sh --bench runs under node beside it (cmd_bench.py).
 add_executable(bench_demo_step demo_step.cpp ${CMAKE_SOURCE_DIR}/demo/src/implicit_cloth.cpp
-               ${CMAKE_SOURCE_DIR}/demo/src/textbook_kernels.cpp ${CMAKE_SOURCE_DIR}/demo/src/fast_kernels.cpp)
+               ${CMAKE_SOURCE_DIR}/demo/src/cloth_kernels.cpp ${CMAKE_SOURCE_DIR}/demo/src/fast_kernels.cpp)
 target_include_directories(bench_demo_step PRIVATE ${CMAKE_SOURCE_DIR}/demo/src)
 target_link_libraries(bench_demo_step PRIVATE wb_bench_harness wb_sim wb_warnings)
 set_target_properties(bench_demo_step PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

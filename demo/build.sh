@@ -62,7 +62,7 @@ for ch in "${WORKBOOK_CHAPTERS[@]}"; do
 done
 if [[ $have_workbook == 1 ]]; then
   SOURCES+=("$HERE/src/implicit_cloth.cpp" "$HERE/src/bindings_workbook.cpp"
-            "$HERE/src/textbook_kernels.cpp")
+            "$HERE/src/cloth_kernels.cpp")
   # The given code, but for obj.cpp: the demo reads no OBJ file, and tinyobjloader is a
   # native library.
   for src in "$ROOT"/chapters/common/*.cpp; do

@@ -16,11 +16,13 @@ endif()
 # reference privately; its users that compare it with the chapters (tests/sim, bench/,
 # simulate) name the reference themselves.
 wb_all_libraries(reference wb_sim_textbook_kernels)
-# The simulator by concern: scene.cpp (names, scene, validation, energy), simulator.cpp
-# (construction, state, the step driver), explicit_step.cpp, rk4_nystrom.cpp (the fused RK4
-# passes and their AVX variant), implicit_step.cpp (the solver trial, LDL^T or CG, the
-# fall-back), newton_safeguard.cpp, spectrum.cpp (Lanczos, the stable step bound); the
-# implicit step's systems in implicit_systems.h.
+# The simulator by concern: the fast kernels of the workbook's step driver (wb/step_driver.h)
+# are declared in fast_kernels.h; scene.cpp (names, scene, validation, energy), simulator.cpp
+# (the kernels' construction and descriptions; Simulator: the driver on them, with the state),
+# explicit_step.cpp, rk4_nystrom.cpp (the fused RK4 passes and their AVX variant),
+# implicit_step.cpp (assemble, factorise, solve; the solver trial, CG's fall-back),
+# newton_safeguard.cpp, spectrum.cpp (Lanczos); the implicit step's systems in
+# implicit_systems.h. The stable step bound is the driver's (wb/mode_stability.h).
 add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.cpp
             implicit_step.cpp newton_safeguard.cpp spectrum.cpp sparse_system.cpp multigrid.cpp
             adaptive.cpp)

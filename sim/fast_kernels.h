@@ -38,7 +38,8 @@ class FastKernels final : public StepKernels {
   double max_frequency(const Eigen::VectorXd& q) const override;
   void accept_anchors(const std::vector<Anchor>& anchors) const override;
 
-  MeshEnergy energy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  MeshEnergy energy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const override;
+  std::string description() const override;  ///< "fast engine (sim/, CG, multigrid)": the solver in use
   std::string stages(long steps_taken) const;
   std::string solver_description() const;
   double last_residual() const;

@@ -70,30 +70,20 @@ WB_PASS_INLINE void nystrom_pass3(Eigen::Index n, double h, const double* __rest
   }
 }
 
-// a4 = M^-1 f(qt) (+ g); q += h v + h^2/6 (a1 + a2 + a3); v += h/6 (a1 + 2 a2 + 2 a3 + a4);
-// returns T = 1/2 v^T M v
+// a4 = M^-1 f(qt) (+ g); q += h v + h^2/6 (a1 + a2 + a3); v += h/6 (a1 + 2 a2 + 2 a3 + a4)
 template <bool gravity>
-WB_PASS_INLINE double nystrom_pass4(Eigen::Index n, double h, const double* __restrict w,
-                                    const double* __restrict g, double* __restrict f,
-                                    const double* __restrict m, const double* __restrict a1,
-                                    const double* __restrict a2, const double* __restrict a3,
-                                    double* __restrict q, double* __restrict v) {
+WB_PASS_INLINE void nystrom_pass4(Eigen::Index n, double h, const double* __restrict w,
+                                  const double* __restrict g, double* __restrict f,
+                                  const double* __restrict a1, const double* __restrict a2,
+                                  const double* __restrict a3, double* __restrict q,
+                                  double* __restrict v) {
   const double hh6 = h * h / 6;
-  double T = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double a4 = acceleration<gravity>(w, g, f, i);
     f[i] = 0;
     q[i] += h * v[i] + hh6 * (a1[i] + a2[i] + a3[i]);
     v[i] += (h / 6) * (a1[i] + 2 * a2[i] + 2 * a3[i] + a4);
   }
-  // T in 4 partial sums: a single running sum is a chain of n dependent additions (without
-  // -ffast-math the compiler keeps the order as written)
-  double t[4] = {0, 0, 0, 0};
-  Eigen::Index i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int c = 0; c < 4; ++c) t[c] += m[i + c] * v[i + c] * v[i + c];
-  for (; i < n; ++i) T += m[i] * v[i] * v[i];
-  return 0.5 * (T + ((t[0] + t[1]) + (t[2] + t[3])));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -109,12 +99,11 @@ WB_PASS_INLINE double nystrom_pass4(Eigen::Index n, double h, const double* __re
   forces(qt, f);                                                         \
   nystrom_pass3<gravity>(n, h, w, g, f, q, v, a2, a3, qt);               \
   forces(qt, f);                                                         \
-  return nystrom_pass4<gravity>(n, h, w, g, f, m, a1, a2, a3, q, v);
+  nystrom_pass4<gravity>(n, h, w, g, f, a1, a2, a3, q, v);
 
 template <bool gravity, typename Forces>
-double rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, const double* m,
-                   double* f, double* q, double* v, double* qt, double* a1, double* a2, double* a3,
-                   Forces&& forces) {
+void rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, double* f, double* q,
+                 double* v, double* qt, double* a1, double* a2, double* a3, Forces&& forces) {
   WB_RK4_NYSTROM_BODY
 }
 
@@ -127,10 +116,10 @@ double rk4_nystrom(Eigen::Index n, double h, const double* w, const double* g, c
 // the integrator's own arithmetic, gain from the wider vectors.
 #define WB_SIM_AVX_DISPATCH 1
 template <bool gravity, typename Forces>
-__attribute__((target("avx"))) double rk4_nystrom_avx(Eigen::Index n, double h, const double* w,
-                                                      const double* g, const double* m, double* f,
-                                                      double* q, double* v, double* qt, double* a1,
-                                                      double* a2, double* a3, Forces&& forces) {
+__attribute__((target("avx"))) void rk4_nystrom_avx(Eigen::Index n, double h, const double* w,
+                                                    const double* g, double* f, double* q,
+                                                    double* v, double* qt, double* a1, double* a2,
+                                                    double* a3, Forces&& forces) {
   WB_RK4_NYSTROM_BODY
 }
 bool cpu_has_avx() {
@@ -152,10 +141,9 @@ bool cpu_has_avx() {
 // RK4 in its Runge-Kutta-Nystrom form (eq. 4.3 with a force independent of v, as the branch of
 // explicit_step below), each stage's vector arithmetic in ONE pass over the coordinates: the
 // pass after a force evaluation turns f into a_i = M^-1 f + g, zeroes f for the next
-// evaluation and writes the next stage position; the last one updates q and v from a_1..a_4
-// (and sums the kinetic energy, which the driver's divergence test computes again: one dot
-// product). No temporaries, no separate zeroing, inverse-mass or gravity passes: 12 arrays
-// written per step. f_ is zero on entry and on exit.
+// evaluation and writes the next stage position; the last one updates q and v from a_1..a_4.
+// No temporaries, no separate zeroing, inverse-mass or gravity passes: 12 arrays written per
+// step (the driver's divergence test then reads v once). f_ is zero on entry and on exit.
 void FastKernels::rk4_nystrom_step(Eigen::VectorXd& q, Eigen::VectorXd& v) {
   const SpringSet& springs = springs_;
   const auto linear = [&springs](const double* x, double* f) { add_linear_spring_forces(springs, x, f); };
@@ -164,11 +152,11 @@ void FastKernels::rk4_nystrom_step(Eigen::VectorXd& q, Eigen::VectorXd& v) {
     constexpr bool G = decltype(gravity)::value;
 #ifdef WB_SIM_AVX_DISPATCH
     if (cpu_has_avx())
-      return rk4_nystrom_avx<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+      return rk4_nystrom_avx<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), f_.data(),
                                 q.data(), v.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(),
                                 forces);
 #endif
-    return rk4_nystrom<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), m3_.data(), f_.data(),
+    return rk4_nystrom<G>(q.size(), setup_.dt, w3_.data(), g3_.data(), f_.data(),
                           q.data(), v.data(), qt_.data(), a1_.data(), a2_.data(), a3_.data(), forces);
   };
   if (gravity_term_ && linear_) run(std::true_type{}, linear);

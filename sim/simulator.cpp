@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,15 @@ MeshEnergy FastKernels::energy(const Eigen::VectorXd& q, const Eigen::VectorXd& 
   return sim::energy(setup_, springs_, q, v);
 }
 
+std::string FastKernels::description() const {
+  const std::string solver = solver_description();
+  return solver == "none" ? "fast engine (sim/)" : "fast engine (sim/, " + solver + ")";
+}
+
+std::unique_ptr<StepKernels> fast_kernels(Setup setup) {
+  return std::make_unique<FastKernels>(std::move(setup));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Simulator: the driver on the fast kernels, and the state
 // ---------------------------------------------------------------------------------------------
@@ -153,7 +163,7 @@ void Simulator::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   set_kinetic_limit(scene().energy_growth * std::max(std::abs(energy().total()), 1.0));
 }
 
-MeshEnergy Simulator::energy() const { return fast_->energy(q_, v_); }
+MeshEnergy Simulator::energy() const { return StepDriver::energy(q_, v_); }
 
 void Simulator::step() {
   StepDriver::step(q_, v_);

@@ -177,6 +177,11 @@ class TextbookKernels final : public StepKernels {
     return true;
   }
 
+  MeshEnergy energy(const VectorXd& q, const VectorXd& v) const override {
+    return mesh_energy(scene_, {q, v});
+  }
+  std::string description() const override { return "the chapters' functions (wb::Simulation)"; }
+
   // omega_max^2 at q: the largest eigenvalue of W^1/2 (-K) W^1/2 (W = M^-1, 0 at the pins) by
   // power iteration on chapter 6's K. 0 (no bound) while the student's stiffness is to write.
   double max_frequency(const VectorXd& q) const override {

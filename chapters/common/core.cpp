@@ -23,6 +23,15 @@ std::string number(double x) {
   return out.str();
 }
 
+// A bound to 6 significant digits: it is an estimate (a bisection, an eigenvalue iteration),
+// and its last digits would only say so.
+std::string bound_digits(double x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
 [[noreturn]] void invalid(const char* name, const std::string& what, const std::string& got) {
   throw std::invalid_argument(std::string(name) + " " + what + " (got " + got + ")");
 }
@@ -42,7 +51,7 @@ Diverged::Diverged(const std::string& method, long step, double dt, double stabl
                              "energy at every dt on an undamped oscillation): use symplectic "
                              "Euler, RK4 or an implicit step")
            : std::isfinite(stable_dt_bound)
-               ? "; its stable step bound for this problem is dt < " + number(stable_dt_bound)
+               ? "; its stable step bound for this problem is dt < " + bound_digits(stable_dt_bound)
                : std::string("; this method has no stable step bound for this problem"))),
       step_(step),
       stable_dt_bound_(stable_dt_bound) {}

@@ -61,12 +61,13 @@ void StepDriver::implicit_step(VectorXd& q, VectorXd& v) {
   throw std::logic_error("StepDriver: the kernels asked for the step again twice");
 }
 
-// Diverged: the state is no longer finite (q+ = q + dt v+ and the force at a non-finite q make
-// v non-finite within a step), or the kinetic energy passed the limit.
+// Diverged: the state is no longer finite, or the kinetic energy passed the limit. Two
+// vectorised reductions (T, and the sum of q: not finite when any q_i is not), so that a small
+// system's step pays little for the test.
 void StepDriver::check_state(const VectorXd& q, const VectorXd& v) {
   const bool sized = q.size() == m3_.size() && v.size() == m3_.size();
   const double T = sized ? 0.5 * m3_.dot(v.cwiseAbs2()) : 0.0;
-  if (!sized || !(T <= kinetic_limit_) || !q.allFinite())
+  if (!sized || !(T <= kinetic_limit_) || !std::isfinite(q.sum()))
     throw Diverged(name(scene().integrator), steps_, scene().dt, stable_dt_bound());
 }
 

@@ -1,15 +1,16 @@
-// The two sets of kernels the workbook mode can step its cloth with, behind one face (DESIGN.md,
-// "One engine, two sets of kernels"):
-//   fast      the fast engine, wb::sim::Simulator (sim/): the sparsity pattern built once, CG
+// The workbook mode steps its cloth with the workbook's one step driver (wb/step_driver.h) on
+// one of two sets of kernels (DESIGN.md, "One engine, two sets of kernels"):
+//   fast      sim/'s fast kernels (wb::sim::fast_kernels): the sparsity pattern built once, CG
 //             preconditioned by aggregation multigrid, values written through indices;
-//   textbook  chapter 7's given driver, wb::Simulation: chapters 5-7's functions (the
-//             reference's, or the student's in `./workbook demo --student`), every step.
+//   textbook  the chapters' functions (chapter 7's wb::textbook_kernels: the reference's, or
+//             the student's in `./workbook demo --student`), every step.
 // Both are built from one wb::Scene and keep it as their own: the step reads the scene's dt,
 // damping, masses and stiffnesses from there, and scene() gives that very scene back. The
-// mouse is an anchor (wb/scene.h), which both drivers take into their implicit step.
+// mouse is an anchor (wb/scene.h), which the driver hands to the kernels' implicit step.
 #pragma once
 
 #include "wb/scene.h"
+#include "wb/step_driver.h"
 
 #include <Eigen/Core>
 
@@ -21,24 +22,32 @@ namespace demo {
 
 enum class Kernels { fast, textbook };
 
+/// The cloth's step driver on the kernels of one kind, and its state.
 class ClothKernels {
  public:
-  virtual ~ClothKernels() = default;
+  /// The driver on `kernels` (built for the scene), at the scene's rest state.
+  ClothKernels(Kernels kind, std::unique_ptr<wb::StepKernels> kernels);
+
   /// One linearly-implicit step of the scene's dt. Throws wb::Diverged (a state no longer
   /// finite), wb::NotImplemented (a student's exercise still to write), std::exception.
-  virtual void step() = 0;
-  virtual const Eigen::VectorXd& q() const = 0;  ///< 3n positions (x0, y0, z0, x1, ...)
-  virtual const Eigen::VectorXd& v() const = 0;  ///< 3n velocities
-  /// A new state (3n each; the pinned velocities are set to 0 by the fast engine). Finite only.
-  virtual void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
+  void step() { driver_.step(q_, v_); }
+  const Eigen::VectorXd& q() const { return q_; }  ///< 3n positions (x0, y0, z0, x1, ...)
+  const Eigen::VectorXd& v() const { return v_; }  ///< 3n velocities
+  /// A new state (3n each, finite); the pinned velocities are set to 0.
+  void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   /// The anchors of the next steps (the mouse), replacing the previous ones.
-  virtual void set_anchors(const std::vector<wb::Anchor>& anchors) = 0;
-  /// T + V_springs + V_gravity of the state, J (each kernel set's own energy functions).
-  virtual double energy() const = 0;
-  /// The scene the steps read (dt, damping, masses, stiffnesses): the driver's own copy.
-  virtual const wb::Scene& scene() const = 0;
+  void set_anchors(const std::vector<wb::Anchor>& anchors) { driver_.set_anchors(anchors); }
+  /// T + V_springs + V_gravity of the state, J (the kernels' own energy functions).
+  double energy() const { return driver_.energy(q_, v_).total(); }
+  /// The scene the steps read (dt, damping, masses, stiffnesses): the kernels' own copy.
+  const wb::Scene& scene() const { return driver_.scene(); }
   /// Which kernels run, for the page: e.g. "fast engine (sim/, CG, multigrid)".
-  virtual std::string description() const = 0;
+  std::string description() const;
+
+ private:
+  Kernels kind_;
+  wb::StepDriver driver_;
+  Eigen::VectorXd q_, v_;
 };
 
 /// The kernels of `kind` on `scene`, at the scene's rest state. The fast engine is compiled

@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace wb {
@@ -59,6 +60,11 @@ class StepKernels {
   /// W^1/2 (-K) W^1/2 (W = M^-1, 0 at the pinned coordinates); 0 when it is not known.
   virtual double max_frequency(const VectorXd& q) const = 0;
 
+  /// The energies of the state (kinetic, the springs', gravity's), by the kernels' own functions.
+  virtual MeshEnergy energy(const VectorXd& q, const VectorXd& v) const = 0;
+  /// What computes the stages, for a reader: "the chapters' functions", "fast engine (sim/, LDLT)".
+  virtual std::string description() const = 0;
+
   /// Throws std::invalid_argument when the kernels cannot include these anchors (they are
   /// validated already).
   virtual void accept_anchors(const std::vector<Anchor>& anchors) const { (void)anchors; }
@@ -97,6 +103,11 @@ class StepDriver {
   /// for RK4 undamped, 0 for forward Euler and Heun undamped (they gain energy at every dt);
   /// infinity for the linearly-implicit step and for a scene without stiffness.
   double stable_dt_bound() const;
+
+  /// The energies of (q, v) (the kernels' energy stage).
+  MeshEnergy energy(const VectorXd& q, const VectorXd& v) const { return kernels_->energy(q, v); }
+  /// Which kernels compute the stages (StepKernels::description).
+  std::string kernels_description() const { return kernels_->description(); }
 
   long steps_taken() const { return steps_; }
   const Scene& scene() const { return kernels_->scene(); }

@@ -103,6 +103,11 @@ struct PhaseTimes {
 
 class FastKernels;  // sim/fast_kernels.h (private)
 
+/// The fast kernels on `setup` (validated: std::invalid_argument), for a driver of one's own:
+/// wb::StepDriver driver(fast_kernels(setup)); driver.step(q, v). Simulator is that driver
+/// holding the state.
+std::unique_ptr<StepKernels> fast_kernels(Setup setup);
+
 /// A scene on the fast kernels: the workbook's step driver (wb/step_driver.h, the one chapter
 /// 7's wb::Simulation is on the chapters' functions), holding the state.
 class Simulator : public StepDriver {
