@@ -2,7 +2,7 @@
 # stress tests (fixed thresholds, no timings), the benchmarks' systems, and "no allocation in
 # the step loop". Plain GoogleTest TESTs (not graded), one process per test, label "stress".
 add_executable(test_sim test_fast_vs_reference.cpp test_stability.cpp test_bench_problems.cpp
-                        test_adaptive.cpp test_anchors.cpp)
+                        test_adaptive.cpp test_anchors.cpp test_one_driver.cpp)
 target_include_directories(test_sim PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 wb_all_libraries(reference wb_textbook_libs)  # the chapters the fast path is tested against
 target_link_libraries(test_sim PRIVATE wb_sim ${wb_textbook_libs} GSL::gsl Boost::headers
