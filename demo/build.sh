@@ -134,6 +134,13 @@ flags_stamp="$OBJ/flags.txt"
 printf '%s\n' "${CXXFLAGS[@]}" > "$flags_stamp.new"
 if ! cmp -s "$flags_stamp.new" "$flags_stamp"; then rm -f "$OBJ"/*.o; mv "$flags_stamp.new" "$flags_stamp"; else rm -f "$flags_stamp.new"; fi
 
+# ccache, when installed (the CMake build uses it too): emcc runs its clang through it, so a
+# fresh build folder or another clone compiles from the cache (cold: no slower). Paths inside
+# the tree are hashed relative to it (emcc runs from $ROOT). DEMO_CCACHE=0 turns it off.
+if [[ ${DEMO_CCACHE:-1} == 1 ]] && command -v ccache >/dev/null; then
+  export EM_COMPILER_WRAPPER=ccache CCACHE_BASEDIR="$ROOT" CCACHE_NOHASHDIR=1
+fi
+
 # compile SOURCE...: each into $OBJ (when it or a header is newer), its object in OBJECTS;
 # compiled=1 when any was.
 compile() {
@@ -148,7 +155,7 @@ compile() {
       continue
     fi
     echo "  emcc $rel"
-    emcc "${CXXFLAGS[@]}" -c "$src" -o "$obj"
+    (cd "$ROOT" && emcc "${CXXFLAGS[@]}" -c "$src" -o "$obj")
     compiled=1
   done
 }
