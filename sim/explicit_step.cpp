@@ -10,7 +10,8 @@ namespace wb::sim {
 // ---------------------------------------------------------------------------------------------
 
 // a = M^-1 f(q, v) at the free coordinates, 0 at the pinned ones (their inverse mass is 0).
-void FastKernels::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a) {
+void FastKernels::accel(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& v, Eigen::VectorXd& a) {
   if (gravity_term_)
     a = mg3_;  // the force of gravity, m g, to which the springs' forces add
   else
@@ -22,7 +23,7 @@ void FastKernels::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eige
   } else {
     add_spring_forces(springs_, q.data(), a.data());
   }
-  add_anchor_forces(*anchors_, q, a);
+  add_anchor_forces(anchors, q, a);
   a = a.cwiseProduct(w3_);  // 0 at the pinned coordinates (anchored or not)
   if (damping_term_) a -= setup_.damping * v;
 }
@@ -31,50 +32,48 @@ void FastKernels::accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eige
 // One explicit step
 // ---------------------------------------------------------------------------------------------
 
-void FastKernels::explicit_step(long step, const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
+void FastKernels::explicit_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
                                 Eigen::VectorXd& v) {
-  steps_ = step - 1;
-  anchors_ = &anchors;
   const double h = setup_.dt;
   switch (setup_.integrator) {
     case Integrator::forward_euler:  // (eq. 3.4)
-      accel(q, v, a1_);
+      accel(anchors, q, v, a1_);
       q += h * v;
       v += h * a1_;
       break;
     case Integrator::symplectic_euler:  // (eq. 3.11)
-      accel(q, v, a1_);
+      accel(anchors, q, v, a1_);
       v += h * a1_;
       q += h * v;
       break;
     case Integrator::heun:  // (eq. 4.2)
-      accel(q, v, a1_);
+      accel(anchors, q, v, a1_);
       qt_ = q + h * v;
       if (damping_term_) {
         vt_ = v + h * a1_;
-        accel(qt_, vt_, a2_);
+        accel(anchors, qt_, vt_, a2_);
         q += (h / 2) * (v + vt_);
       } else {  // the force ignores v: the velocity stage v + h a1 is only needed in q+
-        accel(qt_, v, a2_);
+        accel(anchors, qt_, v, a2_);
         q += h * v + (h * h / 2) * a1_;
       }
       v += (h / 2) * (a1_ + a2_);
       break;
     case Integrator::rk4:  // (eq. 4.3)
       if (damping_term_) {
-        accel(q, v, a1_);
+        accel(anchors, q, v, a1_);
         qt_ = q + (h / 2) * v;
         vt_ = v + (h / 2) * a1_;                         // v2
         f_ = v + 2 * vt_;                               // the sum of the q-slopes so far
-        accel(qt_, vt_, a2_);
+        accel(anchors, qt_, vt_, a2_);
         qt_ = q + (h / 2) * vt_;
         vt_ = v + (h / 2) * a2_;                         // v3
         f_ += 2 * vt_;
-        accel(qt_, vt_, a3_);
+        accel(anchors, qt_, vt_, a3_);
         qt_ = q + h * vt_;
         vt_ = v + h * a3_;                               // v4
         f_ += vt_;
-        accel(qt_, vt_, a4_);
+        accel(anchors, qt_, vt_, a4_);
         q += (h / 6) * f_;
       } else {
         // Runge-Kutta-Nystrom form: with a force independent of v, the stage velocities are
@@ -82,13 +81,13 @@ void FastKernels::explicit_step(long step, const std::vector<Anchor>& anchors, E
         // the stiffness (Skips::stiffness on) and anchors this is rk4_nystrom_step, fused into
         // 4 passes.
         if (!imp_ && anchors.empty()) return rk4_nystrom_step(q, v);
-        accel(q, v, a1_);
+        accel(anchors, q, v, a1_);
         qt_ = q + (h / 2) * v;
-        accel(qt_, v, a2_);
+        accel(anchors, qt_, v, a2_);
         qt_ = q + (h / 2) * v + (h * h / 4) * a1_;
-        accel(qt_, v, a3_);
+        accel(anchors, qt_, v, a3_);
         qt_ = q + h * v + (h * h / 2) * a2_;
-        accel(qt_, v, a4_);
+        accel(anchors, qt_, v, a4_);
         q += h * v + (h * h / 6) * (a1_ + a2_ + a3_);
       }
       v += (h / 6) * (a1_ + 2 * a2_ + 2 * a3_ + a4_);

@@ -29,7 +29,7 @@ class FastKernels final : public StepKernels {
   const Scene& scene() const override { return setup_; }
   const Setup& setup() const { return setup_; }
 
-  void explicit_step(long step, const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
+  void explicit_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
                      Eigen::VectorXd& v) override;
   void assemble(long step, const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
                 const Eigen::VectorXd& v) override;
@@ -59,9 +59,8 @@ class FastKernels final : public StepKernels {
   Solver solver_ = Solver::ldlt;
   std::unique_ptr<Implicit> imp_;
   PhaseTimes times_;
-  // the step being taken: its number - 1, its anchors (the driver's), its solver's choices
+  // the implicit step being taken: its number - 1, its solver's choices
   long steps_ = 0;
-  const std::vector<Anchor>* anchors_ = nullptr;
   bool constant_ = false;     // this step reuses the linear scene's factorised A
   bool trial_ = false;        // this step is one of Solver::automatic's timed trial steps
   Clock::time_point trial_start_{}, phase_start_{};
@@ -69,7 +68,8 @@ class FastKernels final : public StepKernels {
   Eigen::VectorXd q_old_, v_old_, du_, xt_;  // the energy safeguard's vectors
 
   void phase(double& total);   // adds the time since the last phase to total (time_phases)
-  void accel(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& a);
+  void accel(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+             Eigen::VectorXd& a);
   void rk4_nystrom_step(Eigen::VectorXd& q, Eigen::VectorXd& v);  // RK4 without velocity stages, fused
   void choose_solver(const Eigen::VectorXd& q);  // Solver::automatic's trial
   bool solve_cg(Eigen::VectorXd& q, Eigen::VectorXd& v);

@@ -9,6 +9,7 @@
 
 #include "assembly.h"  // the textbook kernels of the generic path: chapters 6 and 7
 #include "pins.h"
+#include "simulate.h"
 
 #include <chrono>
 #include <cmath>
@@ -73,7 +74,6 @@ void FastKernels::assemble(long step, const std::vector<Anchor>& anchors, const 
                            const Eigen::VectorXd& v) {
   Implicit& s = *imp_;
   steps_ = step - 1;
-  anchors_ = &anchors;
   const double dt = setup_.dt, dt2 = dt * dt;
   if (setup_.time_phases) phase_start_ = Clock::now();
   choose_solver(q);
@@ -98,10 +98,8 @@ void FastKernels::assemble(long step, const std::vector<Anchor>& anchors, const 
     // do: chapter 6's assembly (eq. 6.4, 6.5: triplets, setFromTriplets), the anchors, and
     // P (M_step - dt^2 K) P^T with chapter 7's P.
     const Mesh& mesh = setup_.mesh;
-    Eigen::SparseMatrix<double> K =
-        setup_.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                                             : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
-    f_ = assemble_forces(q, mesh.E, mesh.l0, mesh.k);
+    Eigen::SparseMatrix<double> K = scene_stiffness(setup_, q);
+    f_ = assemble_forces(q, mesh.E, mesh.l0, mesh.k);  // (gravity: below, as on every path)
     add_anchor_forces(anchors, q, f_);
     add_anchor_stiffness(anchors, K);
     s.generic_A = s.generic_P * (s.generic_M - dt2 * K) * s.generic_P.transpose();

@@ -152,13 +152,10 @@ Simulator::Simulator(Setup setup)
 }
 
 void Simulator::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  require_size("state q", q.size(), 3 * fast_->vertices());
-  require_size("state v", v.size(), 3 * fast_->vertices());
-  require_finite("state q", q);
-  require_finite("state v", v);
+  validate_state(q, v);
   q_ = q;
   v_ = v;
-  for (Eigen::Index i = 0; i < scene().pinned.size(); ++i) v_.segment<3>(3 * scene().pinned[i]).setZero();
+  zero_pinned_velocities(v_);
   set_linearisation(q_);
   set_kinetic_limit(scene().energy_growth * std::max(std::abs(energy().total()), 1.0));
 }

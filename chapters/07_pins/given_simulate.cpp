@@ -24,6 +24,17 @@ VectorXd gravity_forces(const VectorXd& q, const VectorXd& m, const Vector3d& g)
   return f;
 }
 
+VectorXd scene_forces(const Scene& scene, const VectorXd& q) {
+  const Mesh& mesh = scene.mesh;
+  return assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene.g);
+}
+
+Eigen::SparseMatrix<double> scene_stiffness(const Scene& scene, const VectorXd& q) {
+  const Mesh& mesh = scene.mesh;
+  return scene.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
+                                             : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
+}
+
 double mesh_potential_energy(const Scene& scene, const VectorXd& q) {
   const Mesh& mesh = scene.mesh;
   double V = 0;
@@ -53,17 +64,13 @@ Dynamics mesh_dynamics(const Scene& scene, const std::vector<Anchor>& anchors) {
   for (Eigen::Index i = 0; i < n; ++i) m3.segment<3>(3 * i).setConstant(scene.mesh.m[i]);
   for (Eigen::Index p = 0; p < scene.pinned.size(); ++p) mask.segment<3>(3 * scene.pinned[p]).setZero();
   const auto f = [scene, anchors, m3, mask](const VectorXd& q, const VectorXd& v, VectorXd& out) {
-    const Mesh& mesh = scene.mesh;
-    out = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene.g);
+    out = scene_forces(scene, q);
     if (scene.damping != 0) out -= scene.damping * m3.cwiseProduct(v);
     add_anchor_forces(anchors, q, out);
     out.array() *= mask.array();
   };
   const auto K = [scene, anchors, mask](const VectorXd& q, MatrixXd& out) {
-    const Mesh& mesh = scene.mesh;
-    Eigen::SparseMatrix<double> Ks = scene.hessian == Hessian::projected
-                                         ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                                         : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
+    Eigen::SparseMatrix<double> Ks = scene_stiffness(scene, q);
     add_anchor_stiffness(anchors, Ks);
     out = mask.asDiagonal() * MatrixXd(Ks);
   };
@@ -100,12 +107,6 @@ bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b) {
   });
 }
 
-Eigen::SparseMatrix<double> scene_stiffness(const Scene& scene, const VectorXd& q) {
-  const Mesh& mesh = scene.mesh;
-  return scene.hessian == Hessian::projected ? assemble_projected_stiffness(q, mesh.E, mesh.l0, mesh.k)
-                                             : assemble_stiffness(q, mesh.E, mesh.l0, mesh.k);
-}
-
 bool any_spring_compressed(const Mesh& mesh, const VectorXd& q) {
   for (Eigen::Index j = 0; j < mesh.springs(); ++j)
     if (spring_length(q.segment<3>(3 * mesh.E(j, 0)), q.segment<3>(3 * mesh.E(j, 1))) < mesh.l0[j])
@@ -136,7 +137,7 @@ class TextbookKernels final : public StepKernels {
 
   const Scene& scene() const override { return scene_; }
 
-  void explicit_step(long, const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) override {
+  void explicit_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) override {
     if (!same_anchors(anchors, anchors_))
       anchors_ = anchors, dynamics_ = std::make_unique<Dynamics>(mesh_dynamics(scene_, anchors_));
     State y(q, v);
@@ -147,13 +148,11 @@ class TextbookKernels final : public StepKernels {
   // f: the springs (eq. 6.4), gravity, the damping and the anchors; K (eq. 6.5) with the anchors.
   void assemble(long, const std::vector<Anchor>& anchors, const VectorXd& q,
                 const VectorXd& v) override {
-    const Mesh& mesh = scene_.mesh;
-    f_ = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, scene_.g) -
-         scene_.damping * (M_ * v);
+    f_ = scene_forces(scene_, q) - scene_.damping * (M_ * v);
     K_ = scene_stiffness(scene_, q);
     add_anchor_forces(anchors, q, f_);  // outside springs to points (wb/scene.h)
     add_anchor_stiffness(anchors, K_);
-    compressed_ = scene_.hessian == Hessian::exact && any_spring_compressed(mesh, q);
+    compressed_ = scene_.hessian == Hessian::exact && any_spring_compressed(scene_.mesh, q);
   }
 
   // With every spring stretched (l >= l0), and always with the projected Hessian, -K is
@@ -242,10 +241,9 @@ MeshState Simulation::step(const MeshState& s) {
 
 VectorXd Simulation::free_force(const VectorXd& q) const {
   const Scene& s = scene();
-  const Mesh& mesh = s.mesh;
-  const VectorXd f = assemble_forces(q, mesh.E, mesh.l0, mesh.k) + gravity_forces(q, mesh.m, s.g);
+  const VectorXd f = scene_forces(s, q);
   if (s.pinned.size() == 0) return f;
-  return selection_matrix(static_cast<int>(mesh.vertices()), s.pinned) * f;
+  return selection_matrix(static_cast<int>(s.mesh.vertices()), s.pinned) * f;
 }
 
 std::vector<MeshState> Simulation::run(const MeshState& start, int steps, int every) {

@@ -25,6 +25,14 @@ namespace wb {
 /// Gravity's force on every vertex, the 3n-vector (m_0 g, ..., m_{n-1} g) = -dV_g/dq.
 VectorXd gravity_forces(const VectorXd& q, const VectorXd& m, const Vector3d& g);
 
+/// The scene's springs (eq. 6.4) and gravity at q: the 3n-vector of forces, without the
+/// damping and the anchors (chapter 6's assemble_forces plus gravity_forces).
+VectorXd scene_forces(const Scene& scene, const VectorXd& q);
+
+/// The springs' stiffness K = df/dq at q (eq. 6.5) with the scene's Hessian: chapter 6's
+/// assemble_stiffness, or assemble_projected_stiffness when scene.hessian is projected.
+Eigen::SparseMatrix<double> scene_stiffness(const Scene& scene, const VectorXd& q);
+
 /// The energies of a scene's state (wb/scene.h): kinetic, springs, gravity (chapter 5's functions).
 MeshEnergy mesh_energy(const Scene& scene, const MeshState& s);
 

@@ -23,6 +23,18 @@ void StepDriver::set_anchors(const std::vector<Anchor>& anchors) {
   anchors_.assign(anchors.begin(), anchors.end());  // no allocation once the capacity is there
 }
 
+void StepDriver::validate_state(const VectorXd& q, const VectorXd& v) const {
+  require_size("state q", q.size(), m3_.size());
+  require_size("state v", v.size(), m3_.size());
+  require_finite("state q", q);
+  require_finite("state v", v);
+}
+
+void StepDriver::zero_pinned_velocities(VectorXd& v) const {
+  const Eigen::VectorXi& pinned = scene().pinned;
+  for (Eigen::Index i = 0; i < pinned.size(); ++i) v.segment<3>(3 * pinned[i]).setZero();
+}
+
 void StepDriver::set_linearisation(const VectorXd& q) {
   require_size("linearisation point q", q.size(), m3_.size());
   q_linearised_ = q;
@@ -37,7 +49,7 @@ void StepDriver::step(VectorXd& q, VectorXd& v) {
   require_size("state q", q.size(), m3_.size());
   require_size("state v", v.size(), m3_.size());
   if (is_explicit(scene().integrator))
-    kernels_->explicit_step(steps_ + 1, anchors_, q, v);
+    kernels_->explicit_step(anchors_, q, v);
   else
     implicit_step(q, v);
   ++steps_;

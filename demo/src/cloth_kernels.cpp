@@ -23,12 +23,9 @@ ClothKernels::ClothKernels(Kernels kind, std::unique_ptr<wb::StepKernels> kernel
 }
 
 void ClothKernels::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  wb::require_size("state q", q.size(), 3 * scene().mesh.vertices());
-  wb::require_size("state v", v.size(), 3 * scene().mesh.vertices());
-  wb::require_finite("state q", q);
-  wb::require_finite("state v", v);
+  driver_.validate_state(q, v);
   q_ = q, v_ = v;
-  for (Eigen::Index i = 0; i < scene().pinned.size(); ++i) v_.segment<3>(3 * scene().pinned[i]).setZero();
+  driver_.zero_pinned_velocities(v_);
 }
 
 std::string ClothKernels::description() const {

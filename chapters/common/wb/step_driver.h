@@ -32,8 +32,6 @@ namespace wb {
 ///              that is not positive definite before the step is taken);
 ///   solve      v^+, then q^+ = q + dt P^T v^+ (pinned coordinates unchanged).
 /// An explicit integrator's step (eq. 3.4, 3.11, 4.2, 4.3) is one stage.
-/// `step` is the number of the step being taken (1 for the first), for the kernels' own
-/// messages and choices.
 class StepKernels {
  public:
   virtual ~StepKernels() = default;
@@ -42,10 +40,11 @@ class StepKernels {
   virtual const Scene& scene() const = 0;
 
   /// One step of the scene's explicit integrator: (q, v) -> (q+, v+), in place.
-  virtual void explicit_step(long step, const std::vector<Anchor>& anchors, VectorXd& q,
-                             VectorXd& v) = 0;
+  virtual void explicit_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) = 0;
 
   /// The implicit step, stage 1: f and K at (q, v) with the anchors, into the step's system.
+  /// `step` is the number of the step being taken (1 for the first), for the kernels' own
+  /// messages and choices (the fast kernels' solver trial).
   virtual void assemble(long step, const std::vector<Anchor>& anchors, const VectorXd& q,
                         const VectorXd& v) = 0;
   /// Stage 2: factorise the system's matrix. The pivots D of its LDL^T factorisation, or
@@ -89,6 +88,12 @@ class StepDriver {
   /// them). Throws std::invalid_argument for an anchor out of range or one the kernels refuse.
   void set_anchors(const std::vector<Anchor>& anchors);
   const std::vector<Anchor>& anchors() const { return anchors_; }
+
+  /// Throws std::invalid_argument unless (q, v) is a state of the scene to start from: 3n each,
+  /// finite.
+  void validate_state(const VectorXd& q, const VectorXd& v) const;
+  /// Sets v's pinned coordinates to 0 (a pinned vertex never moves).
+  void zero_pinned_velocities(VectorXd& v) const;
 
   /// A step after which the kinetic energy 1/2 v^T M v exceeds T_max counts as diverged (by
   /// default only a state that is no longer finite does).
