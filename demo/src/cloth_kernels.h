@@ -1,5 +1,5 @@
 // The workbook mode steps its cloth with the workbook's one step driver (wb/step_driver.h) on
-// one of two sets of kernels (DESIGN.md, "One engine, two sets of kernels"):
+// one of two sets of kernels (docs/ARCHITECTURE.md, "The step driver and its two kernel sets"):
 //   fast      sim/'s fast kernels (wb::sim::fast_kernels): the sparsity pattern built once, CG
 //             preconditioned by aggregation multigrid, values written through indices;
 //   textbook  the chapters' functions (chapter 7's wb::textbook_kernels: the reference's, or

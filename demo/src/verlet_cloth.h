@@ -1,5 +1,5 @@
 // The article's "Try building this" cloth: a 2D Verlet cloth held together by position-based
-// distance constraints (DESIGN.md, "The interactive demo").
+// distance constraints (docs/ARCHITECTURE.md, "The demo").
 //
 // Units are the canvas's: pixels and animation frames. There is no dt: one step() is one frame.
 // The y axis points down the canvas, so gravity is +y.

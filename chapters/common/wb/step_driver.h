@@ -1,8 +1,8 @@
-// The one step driver of the workbook (DESIGN.md, "One engine, two sets of kernels"). What a
-// step of a scene (wb/scene.h) means is decided here, once: the anchors it includes, the step
-// count, the check of the implicit step's matrix before the step (wb/step_check.h), the test
-// for divergence after it, and the stable step bound a diverged run names. How each stage is
-// computed is a StepKernels object chosen at construction:
+// The one step driver of the workbook (docs/ARCHITECTURE.md, "The step driver and its two
+// kernel sets"). What a step of a scene (wb/scene.h) means is decided here, once: the anchors
+// it includes, the step count, the check of the implicit step's matrix before the step
+// (wb/step_check.h), the test for divergence after it, and the stable step bound a diverged
+// run names. How each stage is computed is a StepKernels object chosen at construction:
 //   * the chapters' functions (chapter 7's wb::Simulation: the reference's, or the student's
 //     in the student's build): chapter 6's assembly, chapter 7's reduction, chapters 3 and 4's
 //     explicit steps;
