@@ -76,11 +76,12 @@ memory (the oracle's numbers exist there while a check runs) and writes them as 
 or patches the harness in memory, can still forge a pass; so can one who reimplements every
 oracle of a test (GSL reference runs, closed forms) to compute the expected numbers, which is
 more work than the exercise. Checks written with plain EXPECT_LT / ASSERT_EQ are decided by the
-report alone; a test whose every check is of that kind can be forged like before, and
-`verify` lists them ("decided_by_report_only": 11 of the 138 graded tests, in chapters 3, 4,
-6 and 7: energy that grows or decays at every step, stability bounds, a cloth that settles). Such code is in the submitted source for anyone to read. Hidden tests run inside the
-student's process, so their failure messages can be observed by that process (without their
-expected values).
+report alone; a test whose every check is of that kind can be forged like before. `verify`
+reports how many there are and which: a note for each such test, and per chapter the list
+`decided_by_report_only` in `verify --json` (tests of energy that grows or decays at every
+step, of stability bounds, of a cloth that settles). Such code is in the submitted source for
+anyone to read. Hidden tests run inside the student's process, so their failure messages can be
+observed by that process (without their expected values).
 
 Of the isolation (stated, not solved): under the uid fallback the network is not restricted
 (a test may connect to any port on the machine or beyond; the grader's own test shows a

@@ -3,8 +3,9 @@
 //
 // A linear scene needs no integrator at run time: one step of any of these methods is a fixed
 // 2x2 matrix S acting on y = (q, v) (the same math, computed once), so N steps are N products
-// y <- S y. exact_propagator() is the exact flow over h (chapter 1's q(t), eq. 1.x, as a map).
-// Here y is ordered (q, v); chapter 2 stacks it as (v, q).
+// y <- S y. exact_propagator() is the exact flow over h (chapter 1's q(t) and v(t), eq. 1.7 of
+// chapters/01_spring_1d/README.md, as a map). Here y is ordered (q, v); chapter 2 stacks it as
+// (v, q).
 #pragma once
 
 #include "wb/mode_stability.h"
