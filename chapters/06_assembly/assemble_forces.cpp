@@ -1,5 +1,6 @@
 // Exercise: assemble_forces (chapter 6). The contract is in assembly.h; the math in README.md.
 #include "assembly.h"
+#include "springs_3d.h"  // chapter 5's functions, which you may call
 
 namespace wb {
 
