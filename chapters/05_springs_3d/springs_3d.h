@@ -21,21 +21,21 @@ double spring_length(const Vector3d& x0, const Vector3d& x1);
 
 /// Potential energy of the spring, V = k/2 (l - l0)^2                          (eq. 5.4)
 /// @param[in] x0, x1  3-vectors: the spring's end points
-/// @param[in] l0      rest length, >= 0
+/// @param[in] l0      rest length, >= 0 (0: a linear spring)
 /// @param[in] k       stiffness, > 0
 /// @return            V >= 0, zero at the rest length
 double spring_potential_energy(const Vector3d& x0, const Vector3d& x1, double l0, double k);
 
 /// Gradient of the spring's potential with respect to q = (x0, x1)              (eq. 5.5)
 /// @param[in] x0, x1  3-vectors: the spring's end points, x0 != x1
-/// @param[in] l0      rest length, >= 0
+/// @param[in] l0      rest length, >= 0 (0: a linear spring)
 /// @param[in] k       stiffness, > 0
 /// @return            6-vector dV/dq = (dV/dx0, dV/dx1); the spring's force is minus it
 Vector6d spring_gradient(const Vector3d& x0, const Vector3d& x1, double l0, double k);
 
 /// Hessian of the spring's potential with respect to q = (x0, x1): 6x6, symmetric  (eq. 5.6)
 /// @param[in] x0, x1  3-vectors: the spring's end points, x0 != x1
-/// @param[in] l0      rest length, >= 0
+/// @param[in] l0      rest length, >= 0 (0: a linear spring)
 /// @param[in] k       stiffness, > 0
 /// @return            6x6 matrix d2V/dq2 (chapter 6's K_j is minus it)
 Matrix6d spring_hessian(const Vector3d& x0, const Vector3d& x1, double l0, double k);
@@ -59,7 +59,7 @@ Vector3d gravity_gradient(const Vector3d& x, double m, const Vector3d& g);
 
 /// The rest length whose exact Hessian is the projected one, min(l0, l)
 /// @param[in] x0, x1  3-vectors: the spring's end points
-/// @param[in] l0      rest length, >= 0
+/// @param[in] l0      rest length, >= 0 (0: a linear spring)
 /// @return            l0 for a stretched spring (l >= l0), l for a compressed one
 double projected_rest_length(const Vector3d& x0, const Vector3d& x1, double l0);
 

@@ -29,7 +29,7 @@ Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m);
 /// The global spring force f = sum_j E_j^T f_j, f_j = -dV_j/dq_j                 (eq. 6.4)
 /// @param[in] q   3n-vector of vertex positions
 /// @param[in] E   #E by 2 spring end points (vertex indices a, b), a != b
-/// @param[in] l0  #E rest lengths, >= 0
+/// @param[in] l0  #E rest lengths, >= 0 (0: a linear spring)
 /// @param[in] k   #E stiffnesses, > 0
 /// @return        3n-vector f (springs only: no gravity)
 VectorXd assemble_forces(const VectorXd& q, const Eigen::MatrixXi& E, const VectorXd& l0,
