@@ -5,8 +5,10 @@
 // it and chapters 5-7 reuse it on meshes:
 //   wb::integrate({"symplectic Euler", wb::symplectic_euler_step}, dynamics, y0, dt, steps);
 // A step advances y in place from time t to t + dt. It may use the workspace's vectors as
-// scratch (they hold garbage on entry) and must not allocate (no new VectorXd): write into y
-// and into w.f, w.ytilde, w.kappa[i], whose sizes are already n.
+// scratch (they hold garbage on entry). Advice for speed: write into y and into w.f, w.ytilde,
+// w.kappa[i], whose sizes are already n, rather than into a new VectorXd, so that the step
+// allocates nothing (it runs every time step, from chapter 5 on over a whole mesh, and each
+// temporary is a heap allocation). The tests do not check it.
 #pragma once
 
 #include "integrator.h"

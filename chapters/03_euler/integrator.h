@@ -13,10 +13,11 @@
 //    Calling it costs one indirect call (about a nanosecond), nothing beside a force worth
 //    simulating. (Passing a lambda to a `const std::function&` parameter instead would build
 //    a std::function on every call.)
-//  * No allocation per step: a step writes into y and into the Workspace's vectors, which the
-//    driver sizes once per run; Eigen assigns an expression to a vector of the same size in
-//    place. A Force writes into the vector it is given (already of size n). Only backward Euler
-//    (chapter 3, a dense 2n x 2n solve) allocates; chapter 6 does the implicit step sparsely.
+//  * No allocation per step needed (advice for speed, which the tests do not check): a step
+//    can write into y and into the Workspace's vectors, which the driver sizes once per run;
+//    Eigen assigns an expression to a vector of the same size in place. A Force writes into
+//    the vector it is given (already of size n). Only backward Euler (chapter 3, a dense
+//    2n x 2n solve) has to allocate; chapter 6 does the implicit step sparsely.
 //  * M is diagonal (lumped masses, as in every mass-spring system of the workbook): Dynamics
 //    holds its diagonal m, one mass per degree of freedom, so M^-1 f is an element-wise division.
 #pragma once

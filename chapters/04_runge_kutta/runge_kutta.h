@@ -2,9 +2,10 @@
 // Butcher tableau). Equation numbers refer to chapters/04_runge_kutta/README.md.
 //
 // The steps have chapter 3's shape wb::Step (see integrator.h): they advance y in place, take
-// slopes with the given wb::slope (kappa_i = A^-1 f(...), eq. 3.2), keep them in the workspace
-// (w.kappa[0] is the article's kappa_1) and allocate nothing, so that the driver wb::integrate
-// runs them and chapters 5-7 reuse them on meshes:
+// slopes with the given wb::slope (kappa_i = A^-1 f(...), eq. 3.2) and keep them in the
+// workspace (w.kappa[0] is the article's kappa_1), so that they need allocate nothing (advice
+// for speed, see euler.h; the tests do not check it). The driver wb::integrate runs them and
+// chapters 5-7 reuse them on meshes:
 //   wb::integrate({"RK4", wb::rk4_step}, dynamics, y0, dt, steps);
 #pragma once
 
