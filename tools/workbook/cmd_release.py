@@ -25,6 +25,10 @@ from .common import ROOT, WorkbookError, chapters, say, select_chapters
 INSTRUCTOR_MODULES = {"cmd_grade.py", "cmd_gradescope.py", "cmd_release.py", "cmd_verify.py",
                       "cmd_test.py", "cmd_sanitize.py",
                       "cmd_demo.py", "cmd_bench.py"}  # demo/ and bench/ are not in the handout
+# Lines of the kept README sections that the handout leaves out. A matched line goes alone, so
+# in a wrapped paragraph it takes half a sentence with it: the kept sections of README.md keep
+# these words out of their paragraphs (the student README once read "records what it observed,
+# and `looks like ...`", its middle line dropped for naming the mutants).
 DROP_README_LINES = re.compile(r"solutions/|mutants|tests/given|CONTRIBUTING|\./workbook test\b|"
                                r"\./workbook verify|\bverify\b.*tests tell")
 
@@ -84,10 +88,10 @@ root; otherwise it prints the exact `apt-get install` line to run), builds, and 
 ./workbook watch 01          # re-run chapter 1's tests every time you save a file
 ```
 
-There is no reference implementation here: where a chapter's tests use an earlier chapter,
-they use *your* code for it, so finish the chapters in order. (When your work is graded, the
-earlier chapters come from the reference, and a few more tests than these are run.) The
-figures, too, are drawn from your code.
+This handout has no reference solution, so here the earlier chapters that a chapter's tests
+call are your own code (as "For students" says: finish the chapters in order); when your work
+is graded they are the reference, and a few more tests than these are run. The figures, too,
+are drawn from your code.
 
 ```
 workbook            the command line (bash bootstrap, then tools/wb.py)
