@@ -149,14 +149,16 @@ void expect_energy_grows_at_every_step_size(StepFn&& step, const std::string& me
   for (double z : {0.01, 0.1, 1.0, 3.0, 10.0}) {
     State y = state(0.7, 1.1);
     Workspace ws(1);
-    for (int n = 1; n <= 100 && oscillator_energy(m, k, y) < 1e200; ++n) {
-      const double E = oscillator_energy(m, k, y);
+    std::vector<double> E{oscillator_energy(m, k, y)};  // E[n]: after step n
+    for (int n = 1; n <= 100 && E.back() < 1e200; ++n) {
       step(d, z / w, y, ws);
-      ASSERT_GT(oscillator_energy(m, k, y), E)
-          << method << " is unstable at every step size on an undamped spring (|R(iz)|^2 = "
-          << factor_text << " > 1): the energy must grow at every step, but at z = h w = "
-          << fmt(z) << " it did not grow at step " << n << "\n  hint: " << hint;
+      E.push_back(oscillator_energy(m, k, y));
     }
+    ASSERT_TRUE(each_step("energy of " + method + " at every step, which must grow: it is "
+                          "unstable at every step size on an undamped spring (|R(iz)|^2 = " +
+                              factor_text + " > 1; z = h w = " + fmt(z) +
+                              ", m = 1.5, k = 6, from (q, v) = (0.7, 1.1))",
+                          E, Order::above, 0.0, hint));
   }
 }
 

@@ -6,6 +6,8 @@
 #include "graded.h"
 #include "problems.h"
 
+#include <vector>
+
 using namespace wb::test;
 
 namespace {
@@ -88,14 +90,15 @@ WB_TEST(BackwardEuler, DecaysAtEveryStepSize, 1, "backward_euler_step") {
   const wb::Dynamics d = oscillator(m, k);
   for (double z : {0.01, 0.1, 1.0, 3.0, 100.0}) {
     wb::State y = state(0.7, 1.1);
-    for (int n = 1; n <= 100 && oscillator_energy(m, k, y) > 1e-200; ++n) {
-      const wb::State next = step(d, y, z / w);
-      ASSERT_LT(oscillator_energy(m, k, next), oscillator_energy(m, k, y))
-          << "backward Euler is stable at every step size and damps a spring: the energy must "
-             "shrink at every step, but at z = h w = " << fmt(z) << " it did not at step " << n
-          << " (from " << state_text(y) << " to " << state_text(next) << ")\n  hint: "
-          << kLinearFormHint;
-      y = next;
+    std::vector<double> E{oscillator_energy(m, k, y)};  // E[n]: after step n
+    for (int n = 1; n <= 100 && E.back() > 1e-200; ++n) {
+      y = step(d, y, z / w);
+      E.push_back(oscillator_energy(m, k, y));
     }
+    ASSERT_TRUE(each_step("energy of backward Euler at every step, which must shrink: it is "
+                          "stable at every step size and damps a spring (z = h w = " + fmt(z) +
+                              ", m = 1.5, k = 6, from (q, v) = (0.7, 1.1))",
+                          E, Order::below, 0.0, kLinearFormHint))
+        << "  (the state reached: " << state_text(y) << ")";
   }
 }

@@ -90,13 +90,15 @@ WB_TEST(BackwardEuler1D, DecaysAtEveryStepSize, 1, "backward_euler_1d") {
   const wb::Spring1D s(1.5, 6.0);  // w = 2
   for (double z : {0.01, 0.1, 1.0, 3.0, 100.0}) {
     wb::State1D y{0.7, 1.1};
-    for (int n = 1; n <= 100 && energy(s, y) > 1e-200; ++n) {
-      const wb::State1D next = wb::backward_euler_1d(s, y, z / 2.0);
-      ASSERT_LT(energy(s, next), energy(s, y))
-          << "backward Euler is stable at every step size and damps a spring: the energy must "
-             "shrink at every step, but at z = h w = " << fmt(z) << " it did not at step " << n
-          << " (from " << text(y) << " to " << text(next) << ")\n  hint: " << kFactorHint;
-      y = next;
+    std::vector<double> E{energy(s, y)};  // E[n]: after step n
+    for (int n = 1; n <= 100 && E.back() > 1e-200; ++n) {
+      y = wb::backward_euler_1d(s, y, z / 2.0);
+      E.push_back(energy(s, y));
     }
+    ASSERT_TRUE(each_step("energy of backward Euler (1D closed form) at every step, which must "
+                          "shrink: it is stable at every step size and damps a spring (z = h w = " +
+                              fmt(z) + ", m = 1.5, k = 6, from (q, v) = (0.7, 1.1))",
+                          E, Order::below, 0.0, kFactorHint))
+        << "  (the state reached: " << text(y) << ")";
   }
 }

@@ -40,12 +40,13 @@ WB_TEST(SymplecticEuler, KeepsItsModifiedEnergyConstantOver100000Steps, 3,
         worst_step = n;
       }
     }
-    EXPECT_LE(worst, 1e-10)
-        << "modified energy 1/2 (m v^2 + k q^2 - h k q v) of symplectic Euler must stay constant "
-           "(z = h w = " << fmt(z) << ", m = 2.5, k = 10, h = " << fmt(h)
-        << "), but it drifted by a relative " << fmt(worst) << " (worst at step " << worst_step
-        << " of 100000)\n  hint: " << kOrderHint
-        << ". Drifting q before the kick keeps 1/2 (m v^2 + k q^2 + h k q v) instead";
+    EXPECT_TRUE(bounded("largest relative drift |H/H0 - 1| over 100000 steps of the modified "
+                        "energy H = 1/2 (m v^2 + k q^2 - h k q v), which symplectic Euler keeps "
+                        "constant (z = h w = " + fmt(z) + ", m = 2.5, k = 10, h = " + fmt(h) + ")",
+                        worst, Order::at_most, 1e-10, 0.0,
+                        std::string(kOrderHint) + ". Drifting q before the kick keeps 1/2 (m v^2 "
+                        "+ k q^2 + h k q v) instead"))
+        << "  (worst at step " << worst_step << " of 100000)";
   }
 }
 
@@ -87,10 +88,10 @@ WB_TEST(SymplecticEuler, IsBoundedBelowZEqualsTwoAndGrowsAbove, 2, "symplectic_e
       largest = std::max(largest, oscillator_energy(m, k, y) / E0);
       if (!(largest <= bound * (1 + 1e-9))) break;
     }
-    EXPECT_LE(largest, bound * (1 + 1e-9))
-        << "symplectic Euler is stable for z = h w < 2: at z = 1.99 the energy must stay below "
-        << fmt(bound) << " E0 = (1 + z/2) / (1 - z/2) E0 over 100000 steps, but it reached "
-        << fmt(largest) << " E0\n  hint: " << kOrderHint;
+    EXPECT_TRUE(bounded("largest E/E0 over 100000 steps at z = h w = 1.99, where symplectic "
+                        "Euler is stable: at most (1 + z/2) / (1 - z/2) (m = 1.5, k = 6, from "
+                        "(q, v) = (0.7, 1.1))",
+                        largest, Order::at_most, bound, 1e-9, kOrderHint));
   }
   {
     // Above it the one-step map has an eigenvalue of modulus 1.22 at z = 2.01.
@@ -99,10 +100,10 @@ WB_TEST(SymplecticEuler, IsBoundedBelowZEqualsTwoAndGrowsAbove, 2, "symplectic_e
     wb::Workspace ws(1);
     const double E0 = oscillator_energy(m, k, y);
     for (int n = 1; n <= 200; ++n) wb::symplectic_euler_step(d, z / w, y, ws);
-    EXPECT_GT(oscillator_energy(m, k, y) / E0, 1e6)
-        << "symplectic Euler is unstable for z = h w > 2: at z = 2.01 the energy must grow by "
-           "more than 1e6 in 200 steps, but it changed by a factor "
-        << fmt(oscillator_energy(m, k, y) / E0) << "\n  hint: " << kOrderHint;
+    EXPECT_TRUE(bounded("E/E0 after 200 steps at z = h w = 2.01, where symplectic Euler is "
+                        "unstable: its energy must grow by more than 1e6 (m = 1.5, k = 6, from "
+                        "(q, v) = (0.7, 1.1))",
+                        oscillator_energy(m, k, y) / E0, Order::above, 1e6, 0.0, kOrderHint));
   }
 }
 

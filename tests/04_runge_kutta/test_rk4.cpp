@@ -50,20 +50,20 @@ WB_TEST(RK4, IsBoundedAtZ282AndGrowsAtZ29, 2, "rk4_step") {
       wb::rk4_step(d, 2.82 / w, y, ws);
       largest = std::max(largest, oscillator_energy(m, k, y) / E0);
     }
-    EXPECT_LE(largest, 1.0)
-        << "RK4 is stable for z = h w <= 2 sqrt(2): at z = 2.82 its energy must never exceed E0 "
-           "(each step multiplies it by 1 - z^6/72 + z^8/576 = " << fmt(rk4_energy_factor(2.82))
-        << "), but over 10000 steps it reached " << fmt(largest) << " E0\n  hint: " << kRk4Hint;
+    EXPECT_TRUE(bounded("largest E/E0 over 10000 steps at z = h w = 2.82, where RK4 is "
+                        "stable: it must never exceed 1 (each step multiplies E by 1 - z^6/72 + "
+                        "z^8/576 = " + fmt(rk4_energy_factor(2.82)) + "; m = 1.5, k = 6)",
+                        largest, Order::at_most, 1.0, 0.0, kRk4Hint));
   }
   {
     wb::State y = state(0.7, 1.1);
     wb::Workspace ws(1);
     const double E0 = oscillator_energy(m, k, y);
     for (int n = 1; n <= 100; ++n) wb::rk4_step(d, 2.9 / w, y, ws);
-    EXPECT_GT(oscillator_energy(m, k, y) / E0, 1e10)
-        << "RK4 is unstable for z = h w > 2 sqrt(2): at z = 2.9 the energy must grow by "
-        << fmt(rk4_energy_factor(2.9)) << " a step, more than 1e10 in 100 steps, but it changed "
-        << "by a factor " << fmt(oscillator_energy(m, k, y) / E0) << "\n  hint: " << kRk4Hint;
+    EXPECT_TRUE(bounded("E/E0 after 100 steps at z = h w = 2.9, where RK4 is unstable: it "
+                        "must grow by " + fmt(rk4_energy_factor(2.9)) + " a step, more than 1e10 "
+                        "in 100 steps (m = 1.5, k = 6)",
+                        oscillator_energy(m, k, y) / E0, Order::above, 1e10, 0.0, kRk4Hint));
   }
 }
 

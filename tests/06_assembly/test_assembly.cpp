@@ -12,10 +12,12 @@
 #include <string>
 #include <vector>
 
+using wb::test::bounded;
 using wb::test::fmt;
 using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::Order;
 using wb::test::same_answer_twice;
 
 namespace {
@@ -163,9 +165,13 @@ WB_TEST(AssembleStiffness, StoresOnlyTheBlocksOfConnectedVertices, 1, "assemble_
   Eigen::SparseMatrix<double> K = wb::assemble_stiffness(q, cloth.E, cloth.l0, cloth.k);
   K.makeCompressed();
   const long bound = 9 * (cloth.vertices() + 2 * cloth.springs());
-  EXPECT_LE(K.nonZeros(), bound)
-      << "K of a 6 x 5 cloth (" << cloth.springs() << " springs) stores " << K.nonZeros()
-      << " entries; the diagonal blocks and two blocks per spring need at most " << bound
-      << ". Build K from triplets (Eigen::Triplet, setFromTriplets) rather than densely";
-  EXPECT_GT(K.nonZeros(), 0) << "K is empty";
+  const auto stored = static_cast<double>(K.nonZeros());
+  EXPECT_TRUE(bounded("entries K of a 6 x 5 cloth (" + std::to_string(cloth.springs()) +
+                          " springs) stores: the diagonal blocks and two blocks per spring need "
+                          "at most 9 (n + 2 springs)",
+                      stored, Order::at_most, static_cast<double>(bound), 0.0,
+                      "build K from triplets (Eigen::Triplet, setFromTriplets) rather than "
+                      "densely"));
+  EXPECT_TRUE(bounded("entries K of a 6 x 5 cloth stores", stored, Order::above, 0.0, 0.0,
+                      "K is empty"));
 }

@@ -12,10 +12,14 @@
 #include <cmath>
 #include <vector>
 
+using wb::test::bounded;
+using wb::test::each_step;
 using wb::test::fmt;
+using wb::test::has_size;
 using wb::test::matrices_agree;
 using wb::test::matrices_near;
 using wb::test::near_rel;
+using wb::test::Order;
 using wb::test::same_answer_twice;
 
 namespace {
@@ -115,8 +119,8 @@ WB_TEST(LinearlyImplicitStep, ConvergesAtFirstOrderToAGslMsbdfReference, 3,
     errors.push_back((y - ref).norm() / ref.norm());
   }
   const std::string where = " (chain of 6, k = 25, masses 0.15..0.35, t = 0.5)";
-  EXPECT_LT(errors.back(), 1e-2) << "relative error of (q, v) at dt = 0.5/800 is " << errors.back()
-                                 << where << "; the step is far from M qddot = f(q)";
+  EXPECT_TRUE(bounded("relative error of (q, v) at dt = 0.5/800" + where, errors.back(),
+                      Order::below, 1e-2, 0.0, "the step is far from M qddot = f(q)"));
   for (std::size_t i = 0; i + 1 < errors.size(); ++i)
     EXPECT_TRUE(near_rel("error ratio when halving dt" + where, 2.0, errors[i] / errors[i + 1],
                          0.25, 1.0,
@@ -130,13 +134,16 @@ WB_TEST(LinearlyImplicitStep, LosesEnergyEveryStep, 1, "linearly_implicit_step")
                             Eigen::VectorXd::Zero(3 * cloth.vertices())};
   std::vector<double> E{wb::test::spring_energy(start.q, cloth)};
   run(cloth, start, 0.02, 150, &E);
-  ASSERT_EQ(E.size(), 151u) << "the state became non-finite or changed size";
-  for (std::size_t n = 1; n < E.size(); ++n)
-    ASSERT_LE(E[n], E[n - 1] * (1 + 1e-9))
-        << "energy T + V grew at step " << n << " from " << fmt(E[n - 1]) << " to " << fmt(E[n])
-        << " (4 x 3 cloth, dt = 0.02): backward Euler damps, it never adds energy; is the "
-           "matrix M - dt^2 K (not M + dt^2 K)?";
-  EXPECT_LT(E.back(), 0.5 * E.front()) << "after 150 steps the energy should have dropped";
+  ASSERT_TRUE(has_size("count of energies: the start and 150 steps that kept the state finite "
+                       "and of size 3n (4 x 3 cloth, dt = 0.02)",
+                       151, static_cast<Eigen::Index>(E.size()),
+                       "the state became non-finite or changed size"));
+  ASSERT_TRUE(each_step("energy T + V at every step (4 x 3 cloth, dt = 0.02), which must not "
+                        "grow: backward Euler damps, it never adds energy",
+                        E, Order::at_most, 1e-9, "is the matrix M - dt^2 K (not M + dt^2 K)?"));
+  EXPECT_TRUE(bounded("energy after 150 steps (4 x 3 cloth, dt = 0.02), which should have "
+                      "dropped below half the energy at the start",
+                      E.back(), Order::below, 0.5 * E.front()));
 }
 
 WB_TEST(LinearlyImplicitStep, StaysBoundedOnAStiffChainAtDtOneThirtieth, 1,
@@ -147,9 +154,13 @@ WB_TEST(LinearlyImplicitStep, StaysBoundedOnAStiffChainAtDtOneThirtieth, 1,
   const double E0 = wb::test::spring_energy(start.q, chain);
   std::vector<double> E;
   const wb::MeshState end = run(chain, start, 1.0 / 30, 300, &E);
-  ASSERT_EQ(E.size(), 300u) << "the state became non-finite (k = 1e6, dt = 1/30)";
-  EXPECT_LE(E.back(), E0) << "energy grew from " << fmt(E0) << " to " << fmt(E.back())
-                          << " on a stiff chain (k = 1e6, dt = 1/30): the step must stay stable";
-  EXPECT_LT((end.q - start.q).cwiseAbs().maxCoeff(), 1.0)
-      << "the chain flew apart (k = 1e6, dt = 1/30)";
+  ASSERT_TRUE(has_size("count of steps that kept the state finite and of size 3n (stiff chain "
+                       "of 8, k = 1e6, dt = 1/30)",
+                       300, static_cast<Eigen::Index>(E.size()), "the state became non-finite"));
+  EXPECT_TRUE(bounded("energy after 300 steps on a stiff chain (k = 1e6, dt = 1/30), which must "
+                      "not exceed the energy at the start: the step must stay stable",
+                      E.back(), Order::at_most, E0));
+  EXPECT_TRUE(bounded("largest |q - q0| after 300 steps on a stiff chain (k = 1e6, dt = 1/30)",
+                      (end.q - start.q).cwiseAbs().maxCoeff(), Order::below, 1.0, 0.0,
+                      "the chain flew apart"));
 }

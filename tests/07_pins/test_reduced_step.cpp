@@ -15,9 +15,11 @@
 #include <random>
 #include <vector>
 
+using wb::test::bounded;
 using wb::test::fmt;
 using wb::test::matrices_agree;
 using wb::test::matrices_near;
+using wb::test::Order;
 using wb::test::same_answer_twice;
 
 namespace {
@@ -121,18 +123,26 @@ WB_TEST(ReducedStep, BringsAClothPinnedAtTwoCornersToAStaticEquilibrium, 3, "red
   const double weight = (P * wb::test::gravity_in_test(cloth, g)).norm();
   wb::MeshState s{wb::flatten(cloth.X), Eigen::VectorXd::Zero(3 * n)};
   const int steps = 400;
-  for (int step = 1; step <= steps; ++step) {
+  int step = 1;   // the steps stop at the first whose q has the wrong size or is not finite
+  for (; step <= steps; ++step) {
     const auto [f, K] = linearise(cloth, s.q);
     s = wb::reduced_step(s.q, s.v, M, K, f, P, 0.1);
-    ASSERT_EQ(s.q.size(), 3 * n);
-    ASSERT_TRUE(s.q.allFinite()) << "non-finite positions at step " << step;
+    if (s.q.size() != 3 * n || !s.q.allFinite()) break;
   }
+  const std::string where = " (7 x 7 cloth pinned at its two top corners, dt = 0.1)";
+  ASSERT_TRUE(wb::test::has_size("size of q after every step" + where, 3 * n, s.q.size(),
+                                 "reduced_step returns the FULL state (3n-vectors)"))
+      << "  (at step " << step << ")";
+  ASSERT_TRUE(wb::test::all_finite("positions q after every step" + where, s.q))
+      << "  (non-finite positions at step " << step << ")";
   const double residual = (P * linearise(cloth, s.q).f).norm();
-  EXPECT_LT(residual, 1e-6 * weight)
-      << "after " << steps << " steps of dt = 0.1 the force on the free coordinates |P f| = "
-      << fmt(residual) << " is not small against the cloth's free weight " << fmt(weight)
-      << " (7 x 7 cloth pinned at its two top corners): the cloth is not at rest";
-  EXPECT_LT((P * s.v).norm(), 1e-6) << "the cloth still moves: |v^| = " << fmt((P * s.v).norm());
-  EXPECT_LT(s.q.segment<3>(3 * 3)[2], -0.5)
-      << "the middle of the bottom edge should hang about a metre below the pins";
+  EXPECT_TRUE(bounded("force on the free coordinates |P f| after " + std::to_string(steps) +
+                          " steps, against 1e-6 times the cloth's free weight" + where,
+                      residual, Order::below, 1e-6 * weight, 0.0, "the cloth is not at rest"));
+  EXPECT_TRUE(bounded("|v^| = |P v| after " + std::to_string(steps) + " steps" + where,
+                      (P * s.v).norm(), Order::below, 1e-6, 0.0, "the cloth still moves"));
+  EXPECT_TRUE(bounded("height z of the middle of the bottom edge (vertex 3) after " +
+                          std::to_string(steps) + " steps" + where,
+                      s.q.segment<3>(3 * 3)[2], Order::below, -0.5, 0.0,
+                      "it should hang about a metre below the pins"));
 }

@@ -49,6 +49,10 @@ const char* name_of(Predicate p) {
     case Predicate::absolute: return "abs";
     case Predicate::relative: return "rel";
     case Predicate::matrix: return "matrix";
+    case Predicate::less: return "<";
+    case Predicate::less_equal: return "<=";
+    case Predicate::greater: return ">";
+    case Predicate::greater_equal: return ">=";
   }
   return "?";
 }

@@ -9,7 +9,7 @@
 //   - the diagnosis, which matches a failed check's numbers against the signatures of the
 //     catalogued mistakes (tests/mutants/) and against simple facts (got/expected = 2, ...).
 // Format: JSON lines, on the file named by --wb-observations=PATH (none: nothing is written).
-//   {"test": "Suite.Name", "check": "label", "n": 1, "predicate": "abs|rel|matrix",
+//   {"test": "Suite.Name", "check": "label", "n": 1, "predicate": "abs|rel|matrix|<|<=|>|>=",
 //    "rows": R, "cols": C, "expected": [...], "got": [...], "tol": t, "floor": f,
 //    "hint": "...", "passed": true, "relation": false}
 // Matrices are stored column-major; NaN and infinities as JSON's NaN / Infinity tokens.
@@ -28,6 +28,11 @@ enum class Predicate {
   absolute,  ///< |got - expected| <= tol, entry-wise
   relative,  ///< |got - expected| <= tol * max(|expected|, floor), entry-wise
   matrix,    ///< same shape, finite, max |got - expected| <= tol * max(1, max |expected|)
+  // Bounds and orderings, entry-wise, with a relative slack tol toward passing (0: as written):
+  less,           ///< got < expected + tol |expected|
+  less_equal,     ///< got <= expected + tol |expected|
+  greater,        ///< got > expected - tol |expected|
+  greater_equal,  ///< got >= expected - tol |expected|
 };
 
 struct Observation {

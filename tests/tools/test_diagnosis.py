@@ -38,6 +38,73 @@ class Predicates(unittest.TestCase):
             self.assertFalse(observations.satisfies(p, [1.0], 1, [math.nan], 1, 1e9, 1.0))
 
 
+class Bounds(unittest.TestCase):
+    """compare.h's bounded / ordered / each_step: got <order> expected, entry by entry, with a
+    relative slack toward passing."""
+
+    def test_each_order_as_written(self):
+        sat = observations.satisfies
+        self.assertTrue(sat("<", [1.0], 1, [0.5], 1, 0.0, 0))
+        self.assertFalse(sat("<", [1.0], 1, [1.0], 1, 0.0, 0))
+        self.assertTrue(sat("<=", [1.0], 1, [1.0], 1, 0.0, 0))
+        self.assertFalse(sat(">", [1.0], 1, [1.0], 1, 0.0, 0))
+        self.assertTrue(sat(">=", [1.0], 1, [1.0], 1, 0.0, 0))
+        self.assertTrue(sat(">", [1e6], 1, [2e6], 1, 0.0, 0))
+
+    def test_the_slack_is_relative_and_toward_passing(self):
+        sat = observations.satisfies
+        self.assertTrue(sat("<=", [2.0], 1, [2.0 + 1e-9], 1, 1e-9, 0))
+        self.assertFalse(sat("<=", [2.0], 1, [2.0 + 1e-8], 1, 1e-9, 0))
+        self.assertTrue(sat(">=", [-2.0], 1, [-2.0 - 1e-9], 1, 1e-9, 0))
+
+    def test_a_series_every_entry_and_its_length(self):
+        sat = observations.satisfies
+        self.assertTrue(sat("<", [3.0, 2.0, 1.0], 3, [2.0, 1.0, 0.5], 3, 0.0, 0))
+        self.assertFalse(sat("<", [3.0, 2.0, 1.0], 3, [2.0, 2.5, 0.5], 3, 0.0, 0))
+        self.assertFalse(sat("<", [3.0, 2.0], 2, [2.0], 1, 0.0, 0))
+
+    def test_nan_fails_every_order(self):
+        for p in observations.ORDERS:
+            self.assertFalse(observations.satisfies(p, [1.0], 1, [math.nan], 1, 1.0, 0))
+            self.assertFalse(observations.satisfies(p, [math.nan], 1, [1.0], 1, 1.0, 0))
+
+    def test_a_bound_is_judged_against_the_trusted_runs_bound(self):
+        trusted = [obs("error at dt = 1/800", [1e-2], [1e-4], predicate="<", tol=0.0)]
+        # A graded run withholds the bound: the student's record carries none, or a wrong one.
+        self.assertTrue(observations.verdict(trusted, [obs("error at dt = 1/800", [], [1e-3],
+                                                           predicate="<", tol=0.0)])[0])
+        ok, why = observations.verdict(trusted, [obs("error at dt = 1/800", [1.0], [0.5],
+                                                     predicate="<", tol=0.0)])
+        self.assertFalse(ok)
+        self.assertIn("expected below 0.01", why)
+
+    def test_a_series_against_itself_is_a_relation(self):
+        trusted = [obs("E at every step", [3.0, 2.0], [2.0, 1.0], predicate="<", tol=0.0,
+                       relation=True)]
+        self.assertTrue(observations.verdict(trusted, [obs("E at every step", [5.0, 4.0],
+                                                           [4.0, 3.0], predicate="<", tol=0.0,
+                                                           relation=True)])[0])
+        ok, why = observations.verdict(trusted, [obs("E at every step", [5.0, 4.0], [4.0, 4.5],
+                                                     predicate="<", tol=0.0, relation=True)])
+        self.assertFalse(ok)
+        self.assertIn("not below", why)
+
+    def test_the_withheld_bound_is_put_back_in_the_message(self):
+        trusted = [obs("relative error", [1e-2], [1e-4], predicate="<", tol=0.0)]
+        observed = [obs("relative error", [], [0.5], predicate="<", tol=0.0)]
+        text = observations.restore_expected("relative error: expected (withheld), got 0.5",
+                                             trusted, observed)
+        self.assertEqual(text, "relative error: expected below 0.01, got 0.5")
+
+    def test_a_mistakes_series_is_matched_to_rounding(self):
+        t = obs("E at every step", [3.0], [2.0], predicate="<=", tol=1e-9, relation=True)
+        sig = obs("E at every step", [3.0], [4.0], predicate="<=", passed=False)
+        self.assertTrue(observations.matches(t, obs("E at every step", [3.0], [4.0 + 1e-12],
+                                                    predicate="<="), sig))
+        self.assertFalse(observations.matches(t, obs("E at every step", [3.0], [4.1],
+                                                     predicate="<="), sig))
+
+
 class Verdict(unittest.TestCase):
     trusted = [obs("f(q = 2)", [-6.0], [-6.0])]
 

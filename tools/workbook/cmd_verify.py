@@ -82,6 +82,10 @@ def verify_chapter(chapter, build_dir, jobs):
                             f"{o.message.splitlines()[0] if o.message else ''}")
         elif not trusted[o.test.name]:
             unobserved.append(o.test.name)
+            problems.append(f"{o.test.name} observes no check, so the grader would decide it "
+                            "from GoogleTest's report alone, which the student's code can "
+                            "forge: write its checks with compare.h's helpers (near, bounded, "
+                            "ordered, each_step, has_size, all_finite, throws)")
     for o in on_skeleton:
         if o.passed:
             problems.append(f"{o.test.name} passes on the untouched skeleton: it cannot fail")
@@ -144,9 +148,7 @@ def borrowed_expectations(mutant, observed, trusted):
         by_key = {t.key: t for t in trusted.get(name, [])}
         for o in obs:
             t = by_key.get(o.key)
-            if t is None or t.relation or observations.satisfies(
-                    t.predicate, t.expected, t.expected_rows, o.expected, o.expected_rows,
-                    t.tol, t.floor):
+            if t is None or t.relation or observations.same_expected(t, o):
                 continue
             out.append(f"{name}: the expected value of '{t.label}' comes from the code under "
                        f"test (mutant {mutant} changes it): compare with an oracle, or write the "
@@ -241,9 +243,6 @@ def run(args):
             named = ", ".join(m["diagnosed_as"]) or "nothing"
             say(f"    mutant {m['name']:<45} {'caught by ' + by if m['caught'] else 'NOT CAUGHT'}"
                 f"; diagnosed as {named}")
-        for name in r["decided_by_report_only"]:
-            say(f"    note: {name} observes no check (its checks are EXPECT_LT-style), so the "
-                "grader decides it from GoogleTest's report alone")
         for p in r["problems"]:
             say(f"    PROBLEM: {p}")
         ok = ok and not r["problems"] and n > 0

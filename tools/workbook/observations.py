@@ -8,7 +8,10 @@ One record serves two readers:
   the right numbers, which is to solve the exercise;
 * the diagnosis (diagnosis.py), which matches the numbers of a failed check against the
   signatures of the catalogued mistakes.
-The predicates are the C++ helpers' (compare.cpp), applied to the same doubles.
+The predicates are the C++ helpers' (compare.cpp), applied to the same doubles: closeness (abs,
+rel, matrix; sizes, finiteness and exceptions are exact abs checks of a count) and bounds (<, <=,
+>, >=: a value or a series against a bound the test states, or, as a relation, against another
+result of the code under test or itself one step earlier).
 """
 import json
 import math
@@ -20,7 +23,7 @@ class Observation:
     test: str
     check: str
     n: int
-    predicate: str       # abs | rel | matrix
+    predicate: str       # abs | rel | matrix | < | <= | > | >= (a bound: ORDERS)
     expected: list
     expected_rows: int
     got: list
@@ -98,8 +101,28 @@ def write(path, observations):
 
 # ---------------------------------------------------------------- the predicates
 
+# Bounds and orderings (compare.h: bounded, ordered, each_step): got against expected, entry by
+# entry, with a relative slack tol toward passing; the words are the failure messages'.
+ORDERS = {"<": "below", "<=": "at most", ">": "above", ">=": "at least"}
+
+
+def holds(predicate, e, g, tol):
+    """One entry of a bound: g <predicate> e with the slack tol |e| (compare.cpp's holds())."""
+    slack = tol * abs(e)
+    if predicate == "<":
+        return g < e + slack
+    if predicate == "<=":
+        return g <= e + slack
+    if predicate == ">":
+        return g > e - slack
+    return g >= e - slack    # ">=": and NaN on either side fails every one, as in C++
+
+
 def satisfies(predicate, expected, expected_rows, got, rows, tol, floor):
     """The C++ helper's verdict (compare.cpp) on these numbers."""
+    if predicate in ORDERS:
+        return rows == expected_rows and len(got) == len(expected) and \
+            all(holds(predicate, e, g, tol) for e, g in zip(expected, got))
     if predicate == "matrix":
         if rows != expected_rows or len(got) != len(expected):
             return False
@@ -137,11 +160,26 @@ def matches(trusted, observed, signature):
         return False
     finite = [(g, s) for g, s in zip(observed.got, signature.got)
               if math.isfinite(g) and math.isfinite(s)]
+    if trusted.predicate in ORDERS:
+        # A bound's tolerance is a slack toward passing, not a closeness: the same numbers are
+        # the same to rounding (a relative 1e-9).
+        return satisfies("rel", [s for _, s in finite], len(finite), [g for g, _ in finite],
+                         len(finite), 1e-9, 1e-300)
     predicate = "abs" if trusted.predicate == "matrix" and same else trusted.predicate
     tol = trusted.tol * max([1.0] + [abs(s) for s in signature.got if math.isfinite(s)]) \
         if predicate != trusted.predicate else trusted.tol
     return satisfies(predicate, [s for _, s in finite], len(finite), [g for g, _ in finite],
                      len(finite), tol, trusted.floor)
+
+
+def same_expected(trusted, observed):
+    """Is the expected value `observed` recorded the trusted run's, to the check's tolerance
+    (for a bound: the same bound, to rounding)? A check whose expected value moves with the code
+    under test, and is not a relation, is a defect of the test (verify says so)."""
+    predicate, tol = ("rel", 1e-12) if trusted.predicate in ORDERS else \
+        (trusted.predicate, trusted.tol)
+    return satisfies(predicate, trusted.expected, trusted.expected_rows, observed.expected,
+                     observed.expected_rows, tol, trusted.floor or 1e-300)
 
 
 # ---------------------------------------------------------------- the trusted verdict
@@ -180,11 +218,16 @@ def restore_expected(message, trusted, observed):
         pattern = re.escape(t.check) + r"(, entry \((\d+), (\d+)\))?: expected \(withheld\)"
 
         def put(m, t=t):
+            order = ORDERS.get(t.predicate)
             if m.group(1):
                 r, c = int(m.group(2)), int(m.group(3))
                 i = c * t.expected_rows + r
                 value = t.expected[i] if i < len(t.expected) else float("nan")
-                return f"{t.check}{m.group(1)}: expected {value:.12g}"
+                return f"{t.check}{m.group(1)}: expected " + \
+                    (f"{order} {value:.12g}" if order else f"{value:.12g}")
+            if order:
+                return f"{t.check}: expected {order} {show(t.expected)}" + \
+                    (f" (relative slack {t.tol:.3g})" if t.tol else "")
             return f"{t.check}: expected {show(t.expected)} (tolerance {t.tol:.3g}" + \
                 (", relative)" if t.predicate == "rel" else ")")
         message = re.sub(pattern, put, message, count=1)
@@ -204,6 +247,11 @@ def verdict(trusted, observed):
             return False, (f"the check '{t.label}' never ran to completion (the test stopped "
                            "before it, or its label differs from the reference run's)")
         if not agrees(t, o):
-            return False, (f"the check '{t.label}' expected {show(t.expected)} (the reference "
-                           f"run's), got {show(o.got)}")
+            order = ORDERS.get(t.predicate, "")
+            if t.relation:
+                return False, (f"the check '{t.label}' compares two of your own results: got "
+                               f"{show(o.got)}, which is not {order or 'close to'} "
+                               f"{show(o.expected)}")
+            return False, (f"the check '{t.label}' expected {order + ' ' if order else ''}"
+                           f"{show(t.expected)} (the reference run's), got {show(o.got)}")
     return True, ""
