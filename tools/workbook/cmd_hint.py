@@ -1,5 +1,8 @@
-"""`hint NN [EXERCISE]`: the hints of an exercise (chapters/NN/exercises.json), one more per
-call. Without EXERCISE it is the next exercise of the chapter that does not pass yet."""
+"""`hint NN [EXERCISE]`: for an exercise whose tests fail, a search for a small change of the
+student's own code that makes them pass (repair/: where, what kind, and with --show the changed
+line); otherwise, or when no change is found, the written hints of the exercise
+(chapters/NN/exercises.json), one more per call. Without EXERCISE it is the next exercise of
+the chapter that does not pass yet."""
 import json
 from pathlib import Path
 
@@ -16,6 +19,12 @@ def register(sub):
     p.add_argument("--all", action="store_true", help="show every hint of the exercise at once")
     p.add_argument("--reset", action="store_true",
                    help="forget which hints you have seen (of the chapter, or of everything)")
+    p.add_argument("--show", action="store_true",
+                   help="also show the changed line of the repair the search finds")
+    p.add_argument("--no-search", action="store_true",
+                   help="only the written hints, no search for a change of your code")
+    p.add_argument("--budget", type=float, default=60.0,
+                   help="seconds the search may take (default 60)")
     p.add_argument("--build-dir", default=str(DEFAULT_BUILD))
     p.set_defaults(func=run)
 
@@ -48,8 +57,8 @@ def next_unfinished(chapter_list, build_dir):
         nxt = r.next_exercise()
         if nxt:
             say_diagnosis(r, nxt)
-            return ch, nxt
-    return None, None
+            return ch, nxt, r
+    return None, None, None
 
 
 def say_diagnosis(r, exercise):
@@ -58,6 +67,27 @@ def say_diagnosis(r, exercise):
                     for line in notes[o.test.name].lines if notes[o.test.name].mistakes})
     for line in lines:
         say(f"your tests' numbers {line}")
+
+
+def search_repair(ch, e, r, args):
+    """Runs the repair search for an exercise that is written and fails; True when it found
+    a repair (then the written hints wait for --no-search)."""
+    from .repair import feedback
+    outcomes = r.of(e.name)
+    if r.compile_error:
+        say("your code does not compile yet (./workbook check " + ch.number + " shows the "
+            "compiler's message): the search for a change needs code that compiles")
+        return False
+    if not outcomes or all(o.passed for o in outcomes) or \
+            all(o.status == "not_implemented" for o in outcomes):
+        return False
+    result = feedback.run(ch, e, [o.test.name for o in outcomes], args.build_dir, args.budget)
+    command = f"./workbook hint {ch.number} {e.name}"
+    for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", args.show, command):
+        say(line)
+    if result.found:
+        say(f"(the written hints of {e.name}: {command} --no-search)")
+    return result.found
 
 
 def run(args):
@@ -72,6 +102,7 @@ def run(args):
         save_state(args.build_dir, state)
         say(f"hints of {what} are hidden again; `./workbook hint NN` shows the first one")
         return 0
+    r = None
     if args.chapter:
         ch = find_chapter(args.chapter)
         if args.exercise:
@@ -80,17 +111,23 @@ def run(args):
                 names = ", ".join(x.name for x in ch.exercises)
                 raise WorkbookError(f"chapter {ch.number} has no exercise '{args.exercise}'. "
                                     f"Its exercises are: {names}")
+            if not args.no_search:
+                from .cmd_check import evaluate
+                say(f"checking chapter {ch.number} ...")
+                r = evaluate(ch, args.build_dir, None)
         else:
-            ch, e = next_unfinished([ch], args.build_dir)
+            ch, e, r = next_unfinished([ch], args.build_dir)
             if e is None:
                 say(f"every exercise of chapter {find_chapter(args.chapter).number} passes: no "
                     "hint needed. For a particular one: ./workbook hint NN EXERCISE")
                 return 0
     else:
-        ch, e = next_unfinished(chapters(), args.build_dir)
+        ch, e, r = next_unfinished(chapters(), args.build_dir)
         if e is None:
             say("every exercise passes: no hint needed. Well done!")
             return 0
+    if r is not None and not args.no_search and search_repair(ch, e, r, args):
+        return 0
     if not e.hints:
         say(f"{e.name} has no hints in chapters/{ch.name}/exercises.json; read the contract in "
             f"chapters/{ch.name}/*.h and the chapter's README.md (eq. {e.equation or '?'}).")

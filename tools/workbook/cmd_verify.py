@@ -24,6 +24,12 @@ def register(sub):
     p.add_argument("--build-dir", default=str(DEFAULT_BUILD))
     p.add_argument("--no-build", action="store_true", help="use what is already built")
     p.add_argument("-j", "--jobs", type=int, default=None)
+    p.add_argument("--repairs", action="store_true",
+                   help="also measure the repair search (leave_one_out: each mutant as an unseen "
+                   "student file) and the public tests against the error model's mutants of the "
+                   "reference (mutation_score); about 30 min on 2 cores")
+    p.add_argument("--repair-budget", type=float, default=60.0,
+                   help="seconds of repair search per mutant (with --repairs)")
     p.add_argument("--write-signatures", action="store_true",
                    help="rewrite chapters/NN/mistakes.json from this run (after changing tests "
                    "or mutants) and chapters/skeleton.sha256 (after changing a skeleton)")
@@ -182,6 +188,17 @@ def diagnose_mutants(chapter, tests, mutants, mistakes):
     return problems
 
 
+def measure_repairs(chapter, args, r):
+    """The error model's two measures of a chapter into its report (repair/evaluate.py)."""
+    from .repair import evaluate
+    rules = {e.name: e.repair_rules for e in chapter.exercises if e.repair_rules}
+    say(f"  {chapter.name}: the repair search on each mutant as an unseen student file ...")
+    r["leave_one_out"] = evaluate.leave_one_out(chapter, args.build_dir, mutant_files(chapter),
+                                                args.repair_budget, rules)
+    say(f"  {chapter.name}: the public tests against the error model's mutants of the reference ...")
+    r["mutation_score"] = evaluate.mutation_score(chapter, args.build_dir, chapter.exercises, rules)
+
+
 def check_signatures(chapter, mistakes, write):
     """Compares (or, with write, replaces) the committed chapters/NN/mistakes.json."""
     path = diagnosis.path(chapter.folder)
@@ -234,6 +251,8 @@ def run(args):
     for ch in chosen:
         r = verify_chapter(ch, args.build_dir, args.jobs)
         r["problems"] += check_signatures(ch, r.pop("signatures"), args.write_signatures)
+        if args.repairs:
+            measure_repairs(ch, args, r)
         report[ch.name] = r
         n = r["graded_tests"]
         say(f"{ch.name:<20} {n:>5} {r['points']:>6} {r['passing_on_reference']:>4}/{n:<4} "

@@ -1,0 +1,614 @@
+"""The error model's generators: each turns the parsed file (source.Source) and one rule of
+error_model.json into candidate edits of the file's text. An edit is a splice (start, end,
+new text) plus what it tells the student: the rule's kind and the expression it touches."""
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+MODEL = Path(__file__).with_name("error_model.json")
+
+ARITH = {"+", "-", "*", "/"}
+ASSIGN = {"=", "+=", "-=", "*=", "/="}
+FLOATISH = re.compile(r"^(double|float|long double)$|Eigen::|Matrix|Vector|Array|Sparse")
+INTEGER = re.compile(r"^(int|long|long long|unsigned( int| long)?|short|std::size_t|size_t|"
+                     r"unsigned long|long int|std::ptrdiff_t|ptrdiff_t)$")
+
+
+@dataclass(frozen=True)
+class Edit:
+    start: int
+    end: int
+    text: str
+    rule: str
+    kind: str
+    cost: int
+    old: str = ""        # the text the edit replaces
+    span: tuple = None   # the expression shown to the student (default: the replaced text)
+
+    def overlaps(self, other):
+        return self.start < other.end and other.start < self.end
+
+
+def rules(extra=()):
+    table = json.loads(MODEL.read_text())["rules"]
+    return table + list(extra)
+
+
+def generate(src, rule_table, functions=None):
+    """Every edit the rules allow inside the bodies of `functions` (default: all of them),
+    without duplicates (the same splice from two rules keeps the cheaper)."""
+    out = {}
+    ctx = Context(src, functions)
+    for rule in rule_table:
+        gen = GENERATORS.get(rule["match"])
+        if gen is None:
+            continue
+        for item in gen(ctx, rule):
+            start, end, text = item[:3]
+            if src.text[start:end] == text:
+                continue
+            e = Edit(start, end, text, rule["id"], rule["kind"], int(rule.get("cost", 2)),
+                     src.text[start:end], item[3] if len(item) > 3 else (start, end))
+            key = (start, end, text)
+            if key not in out or out[key].cost > e.cost:
+                out[key] = e
+    return sorted(out.values(), key=lambda e: (e.cost, e.start, e.end, e.text))
+
+
+class Context:
+    def __init__(self, src, functions):
+        self.src = src
+        self.cache = {}
+        names = None if functions is None else set(functions)
+        self.functions = [f for f in src.functions if names is None or f.name in names]
+        self.nodes = [n for n in src.nodes if n.function in self.functions
+                      and n.start >= n.function.body.start]
+
+    def text(self, n):
+        return self.src.text[n.start:n.end]
+
+    def exprs(self):
+        return [n for n in self.nodes if n.kind.endswith("_EXPR") or n.kind.endswith("OPERATOR")
+                or n.kind.endswith("_LITERAL")]
+
+
+# ------------------------------------------------------------------ shapes of expressions
+
+def outer(n):
+    """The outermost node with the same extent as n (implicit casts wrap expressions)."""
+    while n.parent is not None and n.parent.start == n.start and n.parent.end == n.end \
+            and n.parent.kind in ("UNEXPOSED_EXPR", "PAREN_EXPR") and n.parent.kind != "PAREN_EXPR":
+        n = n.parent
+    return n
+
+
+def inner(n):
+    while n.kind == "UNEXPOSED_EXPR" and len(n.children) == 1 and \
+            n.children[0].start == n.start and n.children[0].end == n.end:
+        n = n.children[0]
+    return n
+
+
+def operator_parts(ctx, n, shifts=False):
+    """(op, op_start, op_end, operands) of a builtin or overloaded operator, else None (for
+    << and >> only with shifts: they are streams and Eigen's comma initializer)."""
+    src = ctx.src
+    if n.kind in ("BINARY_OPERATOR", "COMPOUND_ASSIGNMENT_OPERATOR") and len(n.children) == 2:
+        a, b = n.children
+        tok = src.token_at_or_after(a.end)
+        if tok and tok[1] <= b.start:
+            return tok[2], tok[0], tok[1], [a, b]
+    if n.kind == "UNARY_OPERATOR" and len(n.children) == 1:
+        toks = src.tokens_in(n.start, n.end)
+        if toks and toks[0][1] <= n.children[0].start:
+            return toks[0][2], toks[0][0], toks[0][1], [n.children[0]]
+    if n.kind == "CALL_EXPR" and n.spelling.startswith("operator") and \
+            n.spelling[8:] not in (("()", "[]", "") if shifts else ("()", "[]", "", "<<", ">>")) \
+            and not n.spelling[8:9].isalpha():
+        op = n.spelling[8:]
+        opnode = [c for c in n.children if inner(c).spelling == n.spelling and
+                  src.text[c.start:c.end].strip() == op]
+        operands = [c for c in n.children if c not in opnode]
+        if len(opnode) == 1 and 1 <= len(operands) <= 2:
+            return op, opnode[0].start, opnode[0].end, operands
+    return None
+
+
+def is_floatish(n):
+    return bool(FLOATISH.search(n.type)) and "bool" != n.type
+
+
+def is_integer(n):
+    return bool(INTEGER.match(n.type))
+
+
+def simple(ctx, n):
+    """The node's text, parenthesised unless it is one token or already parenthesised."""
+    t = ctx.text(n)
+    if re.fullmatch(r"[\w.]+(\[\w+\])?", t) or (t.startswith("(") and t.endswith(")")
+                                                  and balanced(t[1:-1])):
+        return t
+    return f"({t})"
+
+
+def balanced(t):
+    depth = 0
+    for ch in t:
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if depth < 0:
+            return False
+    return depth == 0
+
+
+def term_positions(ctx):
+    """Expressions that stand as a whole term: operands of + and -, right-hand sides, returned
+    and initialising values, call arguments (the places a sign or a factor goes)."""
+    seen, out = set(), []
+
+    def add(n):
+        n = inner(n)
+        if (n.start, n.end) not in seen and n.end > n.start:
+            seen.add((n.start, n.end))
+            out.append(n)
+    for n in ctx.exprs():
+        parts = operator_parts(ctx, n)
+        if parts and parts[0] in ("+", "-") and len(parts[3]) == 2:
+            for x in parts[3]:
+                add(x)
+        elif parts and parts[0] in ASSIGN and len(parts[3]) == 2:
+            add(parts[3][1])
+        elif n.kind == "CALL_EXPR" and not n.spelling.startswith("operator"):
+            for x in call_arguments(ctx, n):
+                add(x)
+        elif n.kind == "INIT_LIST_EXPR":
+            for x in n.children:
+                add(x)
+    for n in ctx.nodes:
+        if n.kind == "RETURN_STMT" and n.children:
+            add(n.children[0])
+        elif n.kind == "VAR_DECL" and n.children:
+            init = [c for c in n.children if c.kind.endswith("_EXPR") or c.kind.endswith("OPERATOR")
+                    or c.kind.endswith("_LITERAL")]
+            if init:
+                add(init[-1])
+    return [n for n in out if is_floatish(n)]
+
+
+def call_arguments(ctx, n):
+    """The argument nodes of a call (not the callee)."""
+    args = []
+    for c in n.children:
+        i = inner(c)
+        if i.kind in ("MEMBER_REF_EXPR",) and i.spelling == n.spelling and c is n.children[0]:
+            continue   # the callee (obj.method)
+        if i.kind == "DECL_REF_EXPR" and i.spelling == n.spelling and c is n.children[0]:
+            continue
+        if i.kind in ("TYPE_REF", "TEMPLATE_REF", "NAMESPACE_REF"):
+            continue
+        args.append(c)
+    return args
+
+
+# ------------------------------------------------------------------ generators
+
+def gen_drop_unary(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] == rule["op"] and len(p[3]) == 1:
+            yield p[1], p[2], "", (n.start, n.end)
+
+
+def gen_negate(ctx, rule):
+    for n in term_positions(ctx):
+        p = operator_parts(ctx, n)
+        if p and p[0] == "-" and len(p[3]) == 1:
+            continue
+        yield n.start, n.end, "-" + simple(ctx, n)
+
+
+def gen_negate_condition(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind in ("IF_STMT", "WHILE_STMT") and n.children:
+            c = n.children[0]
+            yield c.start, c.end, f"!({ctx.text(c)})"
+
+
+def gen_swap_operator(ctx, rule):
+    a, b = rule["ops"]
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and len(p[3]) == 2 and p[0] in (a, b):
+            yield p[1], p[2], b if p[0] == a else a, (n.start, n.end)
+
+
+def gen_swap_operands(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and len(p[3]) == 2 and p[0] in rule["ops"]:
+            x, y = p[3]
+            yield n.start, n.end, f"{simple(ctx, y)} {p[0]} {simple(ctx, x)}"
+
+
+def comma_items(ctx, n):
+    """The values of an Eigen comma initializer `A << a, b, c` (n its outermost operator,)."""
+    p = operator_parts(ctx, n, shifts=True)
+    if not p or p[0] not in (",", "<<") or len(p[3]) != 2:
+        return None
+    left = inner(p[3][0])
+    lp = operator_parts(ctx, left, shifts=True)
+    if p[0] == "<<":
+        return [p[3][1]]
+    items = comma_items(ctx, left) if lp and lp[0] in (",", "<<") else None
+    return None if items is None else items + [p[3][1]]
+
+
+def gen_swap_arguments(ctx, rule):
+    for n in ctx.exprs():
+        parent = outer(n).parent
+        if n.kind == "CALL_EXPR" and not n.spelling.startswith("operator"):
+            args = call_arguments(ctx, n)
+        elif n.kind == "INIT_LIST_EXPR":
+            args = n.children
+        elif n.spelling == "operator," and not (parent is not None and parent.spelling == "operator,"):
+            args = comma_items(ctx, n) or []
+        else:
+            continue
+        for i in range(len(args)):
+            for j in range(i + 1, len(args)):
+                x, y = args[i], args[j]
+                if x.type and x.type == y.type and ctx.text(x) != ctx.text(y):
+                    tx, ty = ctx.text(x), ctx.text(y)
+                    between = ctx.src.text[x.end:y.start]
+                    yield x.start, y.end, ty + between + tx
+
+
+def gen_literal(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind == "INTEGER_LITERAL":
+            t = ctx.text(n)
+            try:
+                v = int(t.rstrip("uUlL"), 0)
+            except ValueError:
+                continue
+            for w in {v + 1, v - 1} - {v}:
+                if w >= 0:
+                    yield n.start, n.end, str(w)
+        elif n.kind == "FLOATING_LITERAL":
+            t = ctx.text(n)
+            try:
+                v = float(t.rstrip("fFlL"))
+            except ValueError:
+                continue
+            for w in sorted({2 * v, v / 2, 1.0} - {v}):
+                yield n.start, n.end, repr(w)
+
+
+def gen_integer_division(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] == "/" and len(p[3]) == 2 and all(is_integer(inner(x)) for x in p[3]):
+            x = p[3][0]
+            yield x.start, x.end, f"static_cast<double>({ctx.text(x)})"
+
+
+def gen_integer_type(ctx, rule):
+    types = set(rule["types"])
+    in_for = set()
+    for n in ctx.nodes:
+        if n.kind == "FOR_STMT":
+            for c in n.children[:1]:
+                in_for.update(range(c.start, c.end + 1))
+    for n in ctx.nodes:
+        if n.kind == "VAR_DECL" and n.start not in in_for:
+            toks = ctx.src.tokens_in(n.start, n.end)
+            words = [t for t in toks if t[2] not in ("const", "static", "constexpr")]
+            if not words:
+                continue
+            first = words[0]
+            if first[2] in types and is_integer(n) or first[2] == "float":
+                if first[2] in ("std", "Eigen"):   # std::size_t, Eigen::Index
+                    idx = toks.index(first)
+                    last = toks[min(idx + 2, len(toks) - 1)]
+                    yield first[0], last[1], "double"
+                else:
+                    yield first[0], first[1], "double"
+    for i, t in enumerate(ctx.src.tokens):
+        if t[2] in ("int", "float") and 0 < i < len(ctx.src.tokens) - 1 and \
+                ctx.src.tokens[i - 1][2] == "<" and ctx.src.tokens[i + 1][2] == ">" and \
+                any(f.body.start <= t[0] < f.body.end for f in ctx.functions):
+            yield t[0], t[1], "double"
+
+
+def gen_insert_factor(ctx, rule):
+    factors = rule["factors"]
+    scope = names_in_scope(ctx)
+    for n in term_positions(ctx):
+        for f in factors:
+            if re.fullmatch(r"[A-Za-z_]\w*", f) and f not in scope.get(n.function.name, ()):
+                continue
+            yield n.start, n.end, f"{f} * {simple(ctx, n)}"
+
+
+def gen_insert_variable_factor(ctx, rule):
+    """A term multiplied or divided by one of the function's scalar variables (a frequency,
+    a mass, a step that the formula has and the code lost)."""
+    for f in ctx.functions:
+        scalars = [t for t, _ in variables(ctx, f).get("double", [])]
+        for n in term_positions(ctx):
+            if n.function is not f:
+                continue
+            t = simple(ctx, n)
+            for x in scalars:
+                if x in ctx.text(n):
+                    continue
+                yield n.start, n.end, f"{t} * {x}"
+                yield n.start, n.end, f"{t} / {x}"
+
+
+def gen_wrap(ctx, rule):
+    """An exercise's own rule: each term position matching `type` (a regex) wrapped in each of
+    `templates` ({} is the term)."""
+    want = re.compile(rule.get("type", "."))
+    for n in term_positions(ctx):
+        if want.search(n.type):
+            for t in rule["templates"]:
+                yield n.start, n.end, t.replace("{}", simple(ctx, n))
+
+
+def gen_drop_factor(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] in ("*", "/") and len(p[3]) == 2:
+            x, y = p[3]
+            yield n.start, n.end, ctx.text(x)
+            if p[0] == "*":
+                yield n.start, n.end, ctx.text(y)
+
+
+def variables(ctx, f):
+    if f.name not in ctx.cache:
+        ctx.cache[f.name] = find_variables(ctx, f)
+    return ctx.cache[f.name]
+
+
+def find_variables(ctx, f):
+    """{type: [(text, first offset, is parameter-based)]} of the variables a function uses or
+    could use: its parameters and locals, the members it reads, and the fields of its
+    parameters of the workbook's own record types."""
+    out = {}
+
+    def add(text, type_, offset):
+        if not type_:
+            return
+        lst = out.setdefault(type_, [])
+        if all(t != text for t, _ in lst):
+            lst.append((text, offset))
+    for name, type_ in f.params:
+        if name:
+            add(name, type_, f.start)
+    for n in ctx.nodes:
+        if n.function is not f:
+            continue
+        if n.kind == "VAR_DECL" and n.spelling:
+            add(n.spelling, n.type, n.end)
+        elif n.kind == "MEMBER_REF_EXPR" and n.children and inner(n.children[0]).kind == "DECL_REF_EXPR":
+            t = ctx.text(n)
+            if re.fullmatch(r"\w+\s*(\.|->)\s*\w+", t) and not n.type.startswith("<bound"):
+                add(re.sub(r"\s+", "", t), n.type, f.start)
+    for param, type_ in f.params:
+        for field_name, field_type in record_fields(ctx, f, param):
+            add(f"{param}.{field_name}", field_type, f.start)
+    return out
+
+
+def record_fields(ctx, f, param):
+    """The data members of a parameter's type when it is one of the workbook's own structs."""
+    from .source import canonical
+    cur = next((a for a in f.arguments if a.spelling == param), None)
+    if cur is None:
+        return []
+    t = cur.type.get_canonical()
+    if t.kind.name in ("LVALUEREFERENCE", "RVALUEREFERENCE"):
+        t = t.get_pointee()
+    decl = t.get_declaration()
+    loc = decl.location.file.name if decl.location.file else ""
+    if "/chapters/" not in loc:
+        return []
+    return [(c.spelling, canonical(c.type)) for c in decl.get_children()
+            if c.kind.name == "FIELD_DECL"]
+
+
+def names_in_scope(ctx):
+    return {f.name: {t for lst in variables(ctx, f).values() for t, _ in lst} for f in ctx.functions}
+
+
+def gen_swap_variable(ctx, rule):
+    for f in ctx.functions:
+        vars_ = variables(ctx, f)
+        for n in ctx.nodes:
+            if n.function is not f:
+                continue
+            if n.kind == "DECL_REF_EXPR":
+                ref = n.cursor.referenced
+                if ref is None or ref.kind.name not in ("VAR_DECL", "PARM_DECL"):
+                    continue
+            elif n.kind == "MEMBER_REF_EXPR":
+                if not (n.children and inner(n.children[0]).kind == "DECL_REF_EXPR"):
+                    continue
+            else:
+                continue
+            here = re.sub(r"\s+", "", ctx.text(n))
+            base = here.split(".")[0].split("->")[0]
+            if is_declared_here(ctx, n):
+                continue
+            for text, offset in vars_.get(n.type, []):
+                if text == here or offset > n.start:
+                    continue
+                if text.split(".")[0] == base and "." not in here and "." in text:
+                    continue   # y -> y.q changes the type; not the slip
+                yield n.start, n.end, text
+
+
+def is_declared_here(ctx, n):
+    p = n.parent
+    return p is not None and p.kind == "VAR_DECL" and p.start == n.start
+
+
+def gen_loop_bound(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind != "FOR_STMT":
+            continue
+        for c in n.children:
+            p = operator_parts(ctx, c)
+            if p and p[0] in ("<", "<=", ">", ">=") and len(p[3]) == 2:
+                bound = p[3][1]
+                t = simple(ctx, bound)
+                yield bound.start, bound.end, f"{t} - 1"
+                yield bound.start, bound.end, f"{t} + 1"
+                break
+
+
+def gen_index_stride(ctx, rule):
+    s = str(rule.get("stride", 3))
+    for n in ctx.exprs():
+        n = inner(n)
+        if not is_integer(n):
+            continue
+        p = operator_parts(ctx, n)
+        if p and p[0] == "*" and len(p[3]) == 2:
+            x, y = p[3]
+            if ctx.text(x).strip() == s:
+                yield n.start, n.end, ctx.text(y)
+            elif ctx.text(y).strip() == s:
+                yield n.start, n.end, ctx.text(x)
+        elif p and p[0] == "+" and len(p[3]) == 2:
+            x, y = p[3]
+            px = operator_parts(ctx, inner(x))
+            if px and px[0] == "*" and len(px[3]) == 2 and ctx.text(px[3][0]).strip() == s:
+                yield n.start, n.end, f"{ctx.text(px[3][1])} + {s} * {simple(ctx, y)}"
+        elif n.kind in ("DECL_REF_EXPR", "ARRAY_SUBSCRIPT_EXPR") and index_position(ctx, n):
+            yield n.start, n.end, f"{s} * {ctx.text(n)}"
+
+
+def index_position(ctx, n):
+    """True when n is an argument of a call or a subscript (where an index goes), or a term
+    of a sum that is."""
+    p = outer(n).parent
+    pp = operator_parts(ctx, p) if p is not None else None
+    if pp and pp[0] in ("+", "-") and len(pp[3]) == 2:
+        p = outer(p).parent
+    return p is not None and (p.kind == "CALL_EXPR" or p.kind == "ARRAY_SUBSCRIPT_EXPR") and \
+        not (operator_parts(ctx, p) and operator_parts(ctx, p)[0] in ARITH)
+
+
+def gen_swap_method(ctx, rule):
+    a, b = rule["names"]
+    for n in ctx.nodes:
+        if n.kind == "MEMBER_REF_EXPR" and n.spelling in (a, b):
+            toks = ctx.src.tokens_in(n.start, n.end)
+            name = [t for t in toks if t[2] == n.spelling]
+            if name:
+                t = name[-1]
+                yield t[0], t[1], b if n.spelling == a else a, (n.start, n.end)
+
+
+def gen_drop_method(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind == "CALL_EXPR" and n.spelling in rule["names"] and n.children:
+            m = inner(n.children[0])
+            if m.kind == "MEMBER_REF_EXPR" and m.children:
+                obj = m.children[0]
+                yield n.start, n.end, ctx.text(obj)
+
+
+def gen_add_transpose(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] == "*" and len(p[3]) == 2:
+            for x in p[3]:
+                i = inner(x)
+                if i.kind == "DECL_REF_EXPR" and re.search(r"Matrix<[^,]+, (-1|\d+), (-1|\d+)", i.type) \
+                        and not re.search(r"Matrix<[^,]+, (-1|\d+), 1\b", i.type) or \
+                        (i.kind == "DECL_REF_EXPR" and "SparseMatrix" in i.type):
+                    yield x.start, x.end, f"{ctx.text(x)}.transpose()"
+
+
+def gen_drop_term(ctx, rule):
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] in ("+", "-") and len(p[3]) == 2:
+            x, y = p[3]
+            yield n.start, n.end, ctx.text(x)
+            if p[0] == "+":
+                yield n.start, n.end, ctx.text(y)
+
+
+def statement_range(ctx, s):
+    end = s.end
+    tok = ctx.src.token_at_or_after(end)
+    if tok and tok[2] == ";" and ctx.src.text[end:tok[0]].strip() == "":
+        end = tok[1]
+    return s.start, end
+
+
+def declared_names(ctx, s):
+    return {n.spelling for n in ctx.nodes if n.kind == "VAR_DECL" and s.start <= n.start < s.end}
+
+
+def used_names(ctx, s):
+    return {n.spelling for n in ctx.nodes if n.kind == "DECL_REF_EXPR" and s.start <= n.start < s.end}
+
+
+def gen_swap_statements(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind != "COMPOUND_STMT":
+            continue
+        stmts = n.children
+        for a, b in zip(stmts, stmts[1:]):
+            if a.kind == "RETURN_STMT" or b.kind == "RETURN_STMT":
+                continue
+            if declared_names(ctx, a) & used_names(ctx, b) or declared_names(ctx, b) & used_names(ctx, a):
+                continue
+            ra, rb = statement_range(ctx, a), statement_range(ctx, b)
+            ta, tb = ctx.src.text[ra[0]:ra[1]], ctx.src.text[rb[0]:rb[1]]
+            yield ra[0], rb[1], tb + ctx.src.text[ra[1]:rb[0]] + ta
+
+
+def gen_drop_statement(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind != "COMPOUND_STMT":
+            continue
+        for s in n.children:
+            if s.kind in ("DECL_STMT", "RETURN_STMT", "NULL_STMT"):
+                continue
+            a, b = statement_range(ctx, s)
+            yield a, b, ""
+
+
+def gen_drop_static(ctx, rule):
+    for n in ctx.nodes:
+        if n.kind == "VAR_DECL":
+            toks = ctx.src.tokens_in(n.start, n.end)
+            before = ctx.src.tokens_in(max(0, n.start - 40), n.start)
+            for t in (toks[:2] + before[-2:]):
+                if t[2] == "static":
+                    end = t[1]
+                    while end < len(ctx.src.text) and ctx.src.text[end] == " ":
+                        end += 1
+                    yield t[0], end, ""
+                    break
+
+
+GENERATORS = {
+    "drop_unary": gen_drop_unary, "negate": gen_negate, "negate_condition": gen_negate_condition,
+    "swap_operator": gen_swap_operator, "swap_operands": gen_swap_operands,
+    "swap_arguments": gen_swap_arguments, "literal": gen_literal,
+    "integer_division": gen_integer_division, "integer_type": gen_integer_type,
+    "insert_factor": gen_insert_factor, "insert_variable_factor": gen_insert_variable_factor, "drop_factor": gen_drop_factor, "wrap": gen_wrap,
+    "swap_variable": gen_swap_variable, "loop_bound": gen_loop_bound,
+    "index_stride": gen_index_stride, "swap_method": gen_swap_method,
+    "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
+    "drop_term": gen_drop_term, "swap_statements": gen_swap_statements,
+    "drop_statement": gen_drop_statement, "drop_static": gen_drop_static,
+}

@@ -1,0 +1,118 @@
+"""How good the repair search and the tests are, measured with the error model itself
+(`verify --repairs`):
+
+- leave_one_out: each catalogued mutant is treated as a student's file the search has never
+  seen (the search reads no catalogue): a hit when its best repair makes every public test of
+  the exercise pass by an edit on a line the mutant changed (diffed against the reference).
+- mutation_score: every edit the rules make to the reference is a generated mutant; killed
+  when a public test fails on it. Survivors are listed with whether a hidden test kills them
+  and whether random inputs tell them from the reference at all (equivalence by testing)."""
+import difflib
+import re
+import statistics
+import time
+from pathlib import Path
+
+from .. import runner
+from ..common import ROOT, say
+from . import batch, edits, search, source
+
+
+def normalised(line):
+    return re.sub(r"\s+", "", re.sub(r"//.*", "", line))
+
+
+def mutated_lines(mutant_text, reference_text):
+    """The lines of the mutant (1-based) that are not lines of the reference."""
+    a = [normalised(l) for l in reference_text.splitlines()]
+    b = [normalised(l) for l in mutant_text.splitlines()]
+    out = set()
+    for tag, i1, i2, j1, j2 in difflib.SequenceMatcher(None, a, b, autojunk=False).get_opcodes():
+        if tag != "equal":
+            out.update(j for j in range(j1 + 1, j2 + 1) if b[j - 1])
+    return out
+
+
+def public_tests(build_dir, chapter, exercise):
+    program = Path(build_dir) / f"test_{chapter.name}_reference"
+    return [t.name for t in runner.manifest(program) if t.exercise == exercise and not t.hidden]
+
+
+def leave_one_out(chapter, build_dir, mutants, budget=60.0, extra_rules=None):
+    """{exercise: {"mutants", "hits", "rate", "median_s", "worst_s", "details"}}."""
+    out = {}
+    for path in mutants:
+        exercise = path.stem.split(".")[0]
+        ref = ROOT / "solutions" / chapter.name / f"{exercise}.cpp"
+        target = search.Target(path, exercise, public_tests(build_dir, chapter, exercise),
+                               Path(build_dir), f"test_{chapter.name}_reference",
+                               Path(build_dir) / "repair" / "loo" / path.stem,
+                               (extra_rules or {}).get(exercise, []))
+        result = search.search(target, budget=budget, quiet=True)
+        changed = mutated_lines(path.read_text(), ref.read_text())
+        best = result.repairs[0] if result.repairs else None
+        hit = best is not None and bool(set(best.lines) & changed)
+        row = out.setdefault(exercise, {"mutants": 0, "hits": 0, "seconds": [], "details": []})
+        row["mutants"] += 1
+        row["hits"] += hit
+        row["seconds"].append(round(result.seconds, 1))
+        row["details"].append({
+            "mutant": path.stem, "hit": hit, "seconds": round(result.seconds, 1),
+            "changed_lines": sorted(changed),
+            "repair": describe(result.src, best) if best else None,
+            "note": result.note})
+        say(f"    {path.stem:<58} {'hit ' if hit else 'miss'} {result.seconds:5.1f} s  "
+            f"{describe(result.src, best) if best else 'no repair found'}")
+    for row in out.values():
+        row["rate"] = row["hits"] / row["mutants"]
+        row["median_s"] = statistics.median(row["seconds"])
+        row["worst_s"] = max(row["seconds"])
+        del row["seconds"]
+    return out
+
+
+def describe(src, repair):
+    return "; ".join(f"line {src.line_of(e.start)} {e.rule}: {src.text[e.start:e.end]!r} -> "
+                     f"{e.text!r}" for e in repair.edits)
+
+
+def mutation_score(chapter, build_dir, exercises, extra_rules=None):
+    """{exercise: {"generated", "killed", "score", "survivors": [...]}} for the reference."""
+    out = {}
+    for e in exercises:
+        path = ROOT / "solutions" / chapter.name / e.file
+        tests = public_tests(build_dir, chapter, e.name)
+        program = f"test_{chapter.name}_reference"
+        everything = [t.name for t in runner.manifest(Path(build_dir) / program)
+                      if t.exercise == e.name]
+        builder = batch.Builder(build_dir, path, program, Path(build_dir) / "repair" / "mut" / e.name)
+        src = source.Source(path, source.compile_flags(builder.compile_cmd["command"]))
+        generated = edits.generate(src, edits.rules((extra_rules or {}).get(e.name, [])))
+        start = time.monotonic()
+        killed, survivors, broken = 0, [], 0
+        chunk_list = list(search.chunks([(g,) for g in generated], search.CHUNK))
+        for chunk, built in search.prebuilt(builder, src, chunk_list, float("inf")):
+            if built is None:
+                broken += len(chunk)
+                continue
+            exe_path, alive = built
+            broken += len(chunk) - len(alive)
+            for k in sorted(alive):
+                passed, failed = batch.run_tests(exe_path, k, tests, 20, fail_fast=True)
+                if failed:
+                    killed += 1
+                    continue
+                hidden = sorted(set(everything) - set(tests))
+                _, hfailed = batch.run_tests(exe_path, k, hidden, 20) if hidden else (set(), set())
+                g = chunk[k - 1][0]
+                survivors.append({"line": src.line_of(g.start), "rule": g.rule,
+                                  "edit": f"{src.text[g.start:g.end]!r} -> {g.text!r}",
+                                  "killed_by_hidden": bool(hfailed)})
+        compiled = len(generated) - broken
+        out[e.name] = {"generated": compiled, "killed": killed,
+                       "score": killed / compiled if compiled else 1.0,
+                       "survivors": survivors, "seconds": round(time.monotonic() - start, 1)}
+        say(f"    {e.name:<28} {killed}/{compiled} generated mutants killed by the public tests "
+            f"({out[e.name]['score']:.0%}), {len(survivors)} survive "
+            f"({sum(s['killed_by_hidden'] for s in survivors)} of them killed by a hidden test)")
+    return out

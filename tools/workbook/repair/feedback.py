@@ -1,0 +1,85 @@
+"""What `hint` and `check --explain` say from a repair search, in levels: where (the file, the
+line and the expression), what kind of slip, and with --show the changed line itself. Every
+line shown is the student's own, edited; nothing of the reference."""
+from pathlib import Path
+
+from ..common import ROOT, say
+from . import search
+
+BUDGET = 60.0
+
+
+def target_for(chapter, exercise, tests, build_dir):
+    extra = exercise.repair_rules or []
+    return search.Target(chapter.folder / exercise.file, exercise.name, tests, Path(build_dir),
+                         f"test_{chapter.name}_student",
+                         Path(build_dir) / "repair" / chapter.name / exercise.name, extra,
+                         f"chapters/{chapter.name}/{exercise.file}")
+
+
+def run(chapter, exercise, tests, build_dir, budget=BUDGET, quiet=False, indent=""):
+    """Searches repairs of the student's exercise file; prints a line first, for the wait."""
+    if not quiet:
+        say(f"{indent}looking for a small change to your {exercise.name} that makes its "
+            f"{len(tests)} public test{'s' if len(tests) != 1 else ''} pass (at most "
+            f"{budget:.0f} s) ...")
+    return search.search(target_for(chapter, exercise, tests, build_dir), budget=budget,
+                         quiet=quiet)
+
+
+def lines(result, display, show=False, command=""):
+    """The feedback of a search, as lines to print."""
+    if result.note and not result.repairs and "passes already" in result.note:
+        return ["every public test of this exercise passes"]
+    if not result.repairs:
+        out = [f"no change of one or two small edits makes every test pass ({result.tried} "
+               f"tried in {result.seconds:.0f} s{'; ' + result.note if result.note else ''})."]
+        out.append("The mistake is larger than one slip (a missing step, a wrong formula): "
+                   "compare your code with the chapter's equation, term by term.")
+        return out
+    best = result.repairs[0]
+    same_rank = [r for r in result.repairs[1:] if r.rank()[:2] == best.rank()[:2]
+                 and r.lines != best.lines]
+    src = result.src
+    n = "one change" if best.size == 1 else f"a change at {best.size} places"
+    out = [f"found {n} that makes every public test pass ({result.tried} changes tried in "
+           f"{result.seconds:.0f} s):"]
+    out += describe(src, best, display, show)
+    if same_rank:
+        other = same_rank[0]
+        out.append("another change, as small, also makes them pass:")
+        out += describe(src, other, display, show)
+    if not show and command:
+        out.append(f"to see the changed line: {command} --show")
+    return out
+
+
+def describe(src, repair, display, show):
+    out = []
+    for e in repair.edits:
+        s0, s1 = e.span or (e.start, e.end)
+        line = src.line_of(s0)
+        text = src.line_text(s0)
+        col = s0 - (src.text.rfind("\n", 0, s0) + 1)
+        eol = src.text.find("\n", s0)
+        width = max(1, min(s1, eol if 0 <= eol < s1 else s1) - s0)
+        expr = " ".join(src.text[s0:s1].split())
+        out.append(f"  where: {display}:{line}, in `{shorten(expr)}`")
+        out.append(f"         {text.rstrip()}")
+        out.append(f"         {' ' * col}{'^' * width}")
+        out.append(f"  what:  {e.kind}")
+        if show:
+            first = src.text.rfind("\n", 0, e.start) + 1
+            last = src.text.find("\n", max(e.end - 1, e.start))
+            last = len(src.text) if last < 0 else last
+            before = src.text[first:last]
+            after = src.text[first:e.start] + e.text + src.text[e.end:last]
+            for sign, block in (("-", before), ("+", after)):
+                for i, l in enumerate(block.strip().splitlines() or [""]):
+                    head = "  change:" if sign == "-" and i == 0 else "         "
+                    out.append(f"{head} {sign if i == 0 else ' '} {l.strip()}")
+    return out
+
+
+def shorten(text, n=60):
+    return text if len(text) <= n else text[:n - 3] + "..."

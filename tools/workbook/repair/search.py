@@ -1,0 +1,252 @@
+"""The repair search: small edits of one exercise file, from the error model, that make every
+public test of that exercise pass. Single edits first, then pairs; the smallest repairs win.
+
+    found = search(Target(...), budget=60)   # a Result: .repairs (best first), .tried, .seconds
+"""
+import itertools
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import batch, edits, source
+
+CHUNK = 48          # candidates compiled in one translation unit
+
+
+@dataclass
+class Target:
+    """One exercise file to repair and the program whose tests judge it."""
+    path: Path              # the file whose edits are searched
+    exercise: str           # the exercise function, e.g. "force"
+    tests: list             # the public tests of that exercise ("Suite.Name")
+    build_dir: Path
+    program: str            # the test program the candidates are linked as (test_NN_student)
+    work: Path              # where the chunks are built
+    extra_rules: list = field(default_factory=list)
+    display: str = ""       # the path shown to the student (chapters/NN/FILE.cpp)
+
+
+@dataclass
+class Repair:
+    edits: tuple
+    lines: tuple
+
+    @property
+    def size(self):
+        return len(self.edits)
+
+    @property
+    def cost(self):
+        return sum(e.cost for e in self.edits)
+
+    def rank(self):
+        return (self.size, self.cost, sum(e.end - e.start for e in self.edits), self.lines)
+
+
+@dataclass
+class Result:
+    repairs: list
+    tried: int
+    candidates: int
+    seconds: float
+    baseline_failing: set
+    note: str = ""
+    src: object = None
+
+    @property
+    def found(self):
+        return bool(self.repairs)
+
+
+def progress(text, quiet):
+    if not quiet and sys.stdout.isatty():
+        sys.stdout.write("\r" + text.ljust(78))
+        sys.stdout.flush()
+
+
+def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=False):
+    start = time.monotonic()
+    builder = batch.Builder(target.build_dir, target.path, target.program, target.work)
+    flags = source.compile_flags(builder.compile_cmd["command"])
+    src = source.Source(target.path, flags)
+    if src.errors:
+        return Result([], 0, 0, time.monotonic() - start, set(),
+                      "libclang could not parse the file: " + str(src.errors[0]), src)
+    singles = edits.generate(src, edits.rules(target.extra_rules))
+    state = {"tried": 0, "total": len(singles)}
+    deadline = start + budget
+
+    def tick():
+        progress(f"  tried {state['tried']} of {state['total']} candidate changes "
+                 f"({time.monotonic() - start:.0f} s of at most {budget:.0f} s) ...", quiet)
+
+    baseline = None
+    repairs, improvers = [], []
+    failing = set(target.tests)
+    for chunk, built in prebuilt(builder, src, list(chunks([(e,) for e in singles], CHUNK)), deadline):
+        if repairs and min(e.cost for (e,) in chunk) > min(r[0].cost for r in repairs):
+            break    # the candidates are in order of cost: nothing cheaper is left
+        outcome = run_chunk(built, chunk, target, failing, jobs, with_original=baseline is None,
+                            deadline=deadline, state=state, tick=tick)
+        if baseline is None:
+            baseline = outcome.pop(0, (set(), set(target.tests)))[1]
+            failing = baseline or set(target.tests)
+            if not baseline:
+                break
+        for k, (passed, failed) in outcome.items():
+            if not failed:
+                repairs.append(chunk[k - 1])
+            elif passed & failing:
+                improvers.append(chunk[k - 1])
+        if repairs and stop_at_first:
+            break
+    if baseline is not None and not baseline:
+        return finish(src, [], state, start, set(), "every test of the exercise passes already")
+    if not repairs and pairs and time.monotonic() < deadline:
+        doubles = pair_candidates(singles, improvers)
+        state["total"] += len(doubles)
+        for chunk, built in prebuilt(builder, src, list(chunks(doubles, CHUNK)), deadline):
+            outcome = run_chunk(built, chunk, target, failing, jobs, with_original=False,
+                                deadline=deadline, state=state, tick=tick)
+            repairs += [chunk[k - 1] for k, (p, f) in outcome.items() if not f]
+            if repairs:
+                break
+    progress("", quiet)
+    if not quiet and sys.stdout.isatty():
+        sys.stdout.write("\r")
+    note = "" if time.monotonic() <= deadline else \
+        f"stopped at the time limit ({budget:.0f} s) after {state['tried']} of {state['total']}"
+    return finish(src, repairs, state, start, baseline or set(), note)
+
+
+def finish(src, repairs, state, start, baseline, note):
+    found = [Repair(r, tuple(sorted({src.line_of(e.start) for e in r}))) for r in repairs]
+    found.sort(key=Repair.rank)
+    return Result(found, state["tried"], state["total"], time.monotonic() - start, baseline, note, src)
+
+
+def chunks(items, n):
+    for i in range(0, len(items), n):
+        yield items[i:i + n]
+
+
+def pair_candidates(singles, improvers, limit=600):
+    """Two-edit candidates: first the same change at two places (a variable or an index that
+    is wrong twice), then each single that made a failing test pass combined with the others."""
+    seen = set()
+
+    def pairs(combos):
+        out = []
+        for a, b in combos:
+            key = tuple(sorted([(a.start, a.end, a.text), (b.start, b.end, b.text)]))
+            if not a.overlaps(b) and key not in seen:
+                seen.add(key)
+                out.append(tuple(sorted((a, b), key=lambda e: e.start)))
+        out.sort(key=lambda p: (sum(e.cost for e in p), p[0].start))
+        return out
+    by_change = {}
+    for e in singles:
+        by_change.setdefault(change_key(e), []).append(e)
+    same = pairs(c for g in by_change.values() for c in itertools.combinations(g, 2))
+    swaps = {}   # x -> y at one place and y -> x at another: two things swapped
+    for e in singles:
+        if e.old and e.rule in ("variable", "literal_value", "member", "head_tail"):
+            swaps.setdefault((e.rule, frozenset((e.old, e.text))), []).append(e)
+    same += pairs((a, b) for g in swaps.values() for a, b in itertools.combinations(g, 2)
+                  if a.old != b.old)
+    mixed = pairs((imp, e) for (imp,) in improvers for e in singles)
+    return (same + mixed)[:limit]
+
+
+def change_key(e):
+    """Edits that make the same change at different places share a key: the rule and the new
+    text with the old text in it replaced by {} (3 * v[r / 3] and 3 * v[c / 3] alike)."""
+    return e.rule, e.text.replace(e.old, "{}") if e.old else e.text
+
+
+def prebuilt(builder, src, chunk_list, deadline):
+    """(chunk, what build_chunk made of it) in order, the next chunk compiling while the
+    tests of the current one run (one core each)."""
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending = pool.submit(build_chunk, builder, src, chunk_list[0], 0) if chunk_list else None
+        for i, chunk in enumerate(chunk_list):
+            built = pending.result()
+            pending = pool.submit(build_chunk, builder, src, chunk_list[i + 1], i + 1) \
+                if i + 1 < len(chunk_list) and time.monotonic() < deadline else None
+            yield chunk, built
+            if time.monotonic() > deadline:
+                break
+        if pending is not None:
+            pending.cancel()
+
+
+def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, state, tick):
+    """{k: (passed, failed)} for copy k of this chunk (k = 0 is the file as it is, run only
+    when with_original)."""
+    if built is None:
+        state["tried"] += len(chunk)
+        tick()
+        return {}
+    exe_path, alive = built
+    order = ([0] if with_original else []) + [k for k in range(1, len(chunk) + 1) if k in alive]
+    first = sorted(failing)
+    rest = sorted(set(target.tests) - failing)
+    timeout = state.get("timeout", 20)
+
+    def judge(k):
+        if time.monotonic() > deadline:
+            return k, None
+        if k == 0:
+            t0 = time.monotonic()
+            r = batch.run_tests(exe_path, 0, target.tests, timeout, fail_fast=False)
+            state["timeout"] = max(5.0, 10 * (time.monotonic() - t0))   # a candidate that loops
+            return k, r
+        passed, failed = batch.run_tests(exe_path, k, first, timeout, fail_fast=True)
+        if not failed and rest:
+            p2, f2 = batch.run_tests(exe_path, k, rest, timeout, fail_fast=True)
+            passed, failed = passed | p2, f2
+        return k, (passed, failed)
+    out = {}
+    if with_original:   # alone first: it sets the time limit of the others
+        k, r = judge(0)
+        out[0] = r
+        order = order[1:]
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        for k, r in pool.map(judge, order):
+            if r is not None:
+                out[k] = r
+            if k:
+                state["tried"] += 1
+                tick()
+    state["tried"] += len(chunk) - len(alive)
+    return out
+
+
+def build_chunk(builder, src, chunk, number):
+    """(program, the copies in it) for a chunk, or None. Copies the compiler rejects are
+    dropped and the rest compiled again."""
+    n = builder.work / f"chunk{number}"
+    alive = set(range(1, len(chunk) + 1))
+    if not batch.batch_possible(src):
+        return None
+    for attempt in range(4):
+        kept = [chunk[k - 1] if k in alive else () for k in range(1, len(chunk) + 1)]
+        cpp = n.with_suffix(".cpp")
+        cpp.write_text(batch.batch_source(src, kept))
+        ok, err = builder.compile(cpp, n.with_suffix(".o"))
+        if ok:
+            break
+        bad, other = batch.failing_copies(err)
+        bad.discard(0)
+        if not bad & alive:
+            return None
+        alive -= bad
+    else:
+        return None
+    exe_path = n.with_suffix(".exe")
+    ok, err = builder.link(n.with_suffix(".o"), exe_path)
+    if not ok:
+        return None
+    return exe_path, alive
