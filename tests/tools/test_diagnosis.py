@@ -159,16 +159,39 @@ class Diagnosis(unittest.TestCase):
         back = diagnosis.Mistake.from_json(m.to_json())
         self.assertTrue(diagnosis.same_numbers(m.tests["Force.T"], back.tests["Force.T"]))
 
-    def test_unknown_mistakes_get_facts_and_lose_the_contradicted_hint(self):
+    def test_unknown_mistakes_get_facts_and_keep_the_hint(self):
+        # No catalogued mistake matches: nothing contradicts the test's hint, so it stays
+        # (for v0 * w written for v0 / w the hint is the fix), and no "matches none" line.
         mistakes = [self.mistake("wrong_sign", 6.0)]
         student = {"Force.T": [obs("f(q = 2)", [-6.0], [-12.0])]}
         notes = diagnosis.feedback("force", {"Force.T"}, student, mistakes, {"force": {"Force.T"}})
         note = notes["Force.T"]
         self.assertEqual(note.mistakes, [])
         self.assertIn("got = 2 x expected", note.lines[0])
-        self.assertEqual(note.drop_hint, "a hint")
+        self.assertIsNone(note.drop_hint)
         text = diagnosis.annotate("f(q = 2): expected -6, got -12\n  hint: a hint", note)
-        self.assertNotIn("hint: a hint", text)
+        self.assertIn("hint: a hint", text)
+        self.assertNotIn("catalogued", text)
+
+    def test_a_hint_is_dropped_only_when_the_numbers_contradict_it(self):
+        # The hint of check "a" is about the mistake that fails "a"; the student matches the
+        # other mistake, which passes "a" and fails "b": the hint of "a" is contradicted.
+        about_a = diagnosis.Mistake("force.a", "force", "fails a", {"Force.T": [
+            obs("a", [-6.0], [6.0]), obs("b", [1.0], [1.0])]})
+        about_b = diagnosis.Mistake("force.b", "force", "fails b", {"Force.T": [
+            obs("a", [-6.0], [-6.0]), obs("b", [1.0], [3.0])]})
+        student = {"Force.T": [obs("a", [-6.0], [-5.0], tol=0.5), obs("b", [1.0], [3.0])]}
+        note = diagnosis.feedback("force", {"Force.T"}, student, [about_a, about_b],
+                                  {"force": {"Force.T"}})["Force.T"]
+        self.assertEqual(note.mistakes, ["force.b"])
+        # the first failing check is "b" here (a passes within its tolerance): its hint is
+        # about force.b, which matched, so it stays
+        self.assertIsNone(note.drop_hint)
+        first = obs("a", [-6.0], [-7.0])
+        self.assertEqual(diagnosis.contradicted_hint(first, "Force.T", [about_b], [about_a, about_b],
+                                                     "force"), "a hint")
+        self.assertIsNone(diagnosis.contradicted_hint(first, "Force.T", [about_a],
+                                                      [about_a, about_b], "force"))
 
     def test_facts(self):
         self.assertIn("got = -1 (the sign is flipped) x expected on every entry",

@@ -13,6 +13,10 @@ def register(sub):
     p.add_argument("--build-dir", default=str(DEFAULT_BUILD))
     p.add_argument("-j", "--jobs", type=int, default=None)
     p.add_argument("--json", metavar="FILE", help="also write the outcome of every test as JSON")
+    p.add_argument("--explain", action="store_true",
+                   help="for each failing exercise, search for a small change of your code that "
+                   "makes its tests pass (up to a minute an exercise; ./workbook hint does one)")
+    p.add_argument("--show", action="store_true", help="with --explain: show the changed line")
     p.set_defaults(func=run_check)
     p = sub.add_parser("status", help="a table of your progress: tests passing, points, the "
                        "next exercise")
@@ -82,7 +86,25 @@ def evaluate(chapter, build_dir, jobs, errors=None):
     return ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs, observe=True))
 
 
-def print_chapter(r):
+SIGNALS = {11: "segmentation fault", 6: "abort", 8: "floating-point exception", 7: "bus error",
+           9: "killed: out of memory or time"}
+
+
+def crash_sentence(ch, e, crashed, total):
+    """One sentence for an exercise whose tests crashed, instead of the framework's banner."""
+    import re
+    codes = {int(m.group(1)) for o in crashed for m in [re.search(r"signal (\d+)", o.message)] if m}
+    how = ", ".join(SIGNALS.get(c, f"signal {c}") for c in sorted(codes)) or "it stopped early"
+    where = "every test" if len(crashed) == total else f"{len(crashed)} of its {total} tests"
+    cause = " an index out of range is the usual cause;" if 11 in codes or 7 in codes else ""
+    return (f"your code crashed ({how}) in {where} of {e.name}:{cause} "
+            f"./workbook hint {ch.number} {e.name}")
+
+
+def print_chapter(r, explain=None):
+    """The chapter's exercises, and per failing exercise: the diagnosis once, the first failing
+    test's message, the other failing tests' first lines. explain = (build_dir, show) also runs
+    the repair search for each failing exercise."""
     ch = r.chapter
     notes = diagnosis.chapter_feedback(ch, r.outcomes) if not r.compile_error else {}
     say(f"\nChapter {ch.number}: {ch.title}")
@@ -108,19 +130,43 @@ def print_chapter(r):
             f"chapters/{ch.name}/{e.file}{eq}")
         if mark == "todo":
             continue
-        for o in results:
-            if o.passed:
+        failing = [o for o in results if not o.passed]
+        crashed = [o for o in failing if o.status == "crashed" and
+                   not o.message.startswith(runner.PASSED_THEN_EXIT)]
+        if crashed:
+            say("         " + crash_sentence(ch, e, crashed, len(results)))
+        said = set()
+        for line in (l for o in failing if o.test.name in notes for l in notes[o.test.name].lines
+                     if notes[o.test.name].mistakes):
+            if line not in said:   # the catalogued mistake once per exercise
+                said.add(line)
+                say("         " + line)
+        first = True
+        for o in failing:
+            if o in crashed:
                 continue
-            say(f"         x {o.test.name}")
             text = runner.clean_message(o.message) if o.status in ("failed", "not_implemented") \
                 else o.message
             failures = text.split("\n\n")
             note = notes.get(o.test.name)
-            for line in diagnosis.annotate("\n".join(failures[0].splitlines()[:6]),
-                                           note).splitlines():
+            lines = diagnosis.annotate("\n".join(failures[0].splitlines()[:6]), note).splitlines()
+            lines = [l for l in lines if l not in said]
+            if not first:
+                say(f"         x {o.test.name}: {lines[0] if lines else ''}")
+                continue
+            first = False
+            say(f"         x {o.test.name}")
+            for line in lines:
                 say("             " + line)
             if len(failures) > 1:
                 say(f"             (and {len(failures) - 1} more failed check(s) in this test)")
+        if explain and mark == "FAIL":
+            from .repair import feedback
+            result = feedback.run(ch, e, [o.test.name for o in results], explain[0],
+                                  indent="         ")
+            for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", explain[1],
+                                       f"./workbook hint {ch.number} {e.name}"):
+                say("         " + line)
 
 
 def write_report(path, results):
@@ -136,7 +182,7 @@ def run_check(args):
     errors = build_chapters(chosen, args.build_dir)
     results = [evaluate(ch, args.build_dir, args.jobs, errors) for ch in chosen]
     for r in results:
-        print_chapter(r)
+        print_chapter(r, (args.build_dir, args.show) if getattr(args, "explain", False) else None)
     if getattr(args, "json", None):
         write_report(args.json, results)
     total = sum(r.points for r in results)

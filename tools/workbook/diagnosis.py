@@ -8,8 +8,8 @@
    each of them every check observed the mistake's numbers, to the check's own tolerance.
 2. Unknown mistakes. Otherwise the failed check's numbers are described as they are: an exact
    factor to the expected value, which entries differ, where the first non-finite value is.
-   The check's fixed hint is kept only where it cannot contradict them: it is dropped when
-   catalogued mistakes fail this test and the student's numbers match none of them.
+   The check's fixed hint is kept unless the numbers contradict it: the catalogued mistakes
+   that fail that check (what the hint is about) do not match and another mistake does.
 """
 import json
 import math
@@ -229,7 +229,9 @@ def feedback(exercise, failed, observed, mistakes, tests_of):
         first = next((o for o in obs if not o.passed), None)
         if found:
             out[test] = Note([f'looks like "{m.name.split(".", 1)[-1]}": {m.description}'
-                              for m in found[:2]], None, [m.name for m in found])
+                              for m in found[:2]], contradicted_hint(first, test, found, mistakes,
+                                                                     exercise),
+                             [m.name for m in found])
             continue
         note = Note([])
         if first is not None:
@@ -239,13 +241,25 @@ def feedback(exercise, failed, observed, mistakes, tests_of):
                          for f in shown]
             if shown:
                 note.lines.append("what your numbers show: " + "; ".join(shown))
-            known = [m for m in mistakes if m.exercise == exercise and test in m.tests]
-            if known and first.hint:
-                note.drop_hint = first.hint
-                note.lines.append(f"(they match none of the {len(known)} catalogued mistakes "
-                                  "that fail this test, so its usual hint is left out)")
+            # The test's hint stays: no catalogued mistake matched, so nothing contradicts it.
         out[test] = note
     return out
+
+
+def fails_check(mistake, test, key):
+    return any(o.key == key and not o.passed for o in mistake.tests.get(test, []))
+
+
+def contradicted_hint(first, test, found, mistakes, exercise):
+    """The failing check's hint when the numbers contradict it: the catalogued mistakes that
+    fail that check (what its hint is about) do not match, and another mistake does. A hint
+    that nothing contradicts stays, matched mistake or not."""
+    if first is None or not first.hint:
+        return None
+    about = [m for m in mistakes if m.exercise == exercise and fails_check(m, test, first.key)]
+    if about and not any(fails_check(m, test, first.key) for m in found):
+        return first.hint
+    return None
 
 
 def chapter_feedback(chapter, outcomes):
