@@ -2,7 +2,9 @@
 #   grader.*          the grader on real submissions (label "grader"): the hardening cases of
 #                     submissions/ (one ctest each), full marks for the reference, 0 for the
 #                     skeleton, the Gradescope zip's run_autograder run by hand (with the
-#                     sandbox's fallback forced, WB_GRADER_ISOLATION=uid), the handout.
+#                     sandbox's fallback forced, WB_GRADER_ISOLATION=uid), each chapter as the
+#                     skeleton with a forged passing report (0), case l under the fallback (no
+#                     network), the handout.
 #                     They share one grading build (the "cache", a ctest fixture), so the
 #                     reference side is compiled once.
 #   workbook.sanitize the reference suite under ASan + UBSan, in ${CMAKE_BINARY_DIR}-asan.
@@ -63,6 +65,12 @@ wb_grader_test(zero ARGS zero --cache ${grader_cache} --out ${grader_out}/zero
                TIMEOUT 900 REQUIRES grader_cache)
 wb_grader_test(gradescope ARGS gradescope --cache ${grader_cache} --out ${grader_out}/gradescope
                TIMEOUT 900 REQUIRES grader_cache)
+# Each chapter left as the skeleton plus a static initializer that writes a passing report: 0.
+wb_grader_test(forged_skeleton ARGS forged_skeleton --cache ${grader_cache}
+               --out ${grader_out}/forged_skeleton TIMEOUT 900 REQUIRES grader_cache)
+# Case l under the forced fallback (WB_GRADER_ISOLATION=uid), as root: no network.
+wb_grader_test(no_network ARGS no_network --cache ${grader_cache} --out ${grader_out}/no_network
+               TIMEOUT 300 REQUIRES grader_cache)
 wb_grader_test(release ARGS release --out ${grader_out}/release TIMEOUT 1800 SETUP grader_handout
                COST 150)
 wb_grader_test(hint_leaks ARGS hint_leaks --out ${grader_out}/hint_leaks TIMEOUT 300)

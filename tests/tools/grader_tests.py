@@ -12,6 +12,10 @@ checks the outcome; it prints one line per check and exits non-zero on any failu
     zero       --cache C --out D    the untouched skeleton: 0 (skipped, and built for chapter 1)
     gradescope --cache C --out D    the Gradescope zip, run_autograder run by hand (with the
                                     sandbox's fallback forced: WB_GRADER_ISOLATION=uid)
+    forged_skeleton --cache C --out D   every chapter left as the skeleton plus a static
+                                    initializer that writes a passing report: 0 in each
+    no_network --cache C --out D    case l (a server on 127.0.0.1) under the forced fallback,
+                                    as root: its network namespace, no connection
     release    --out D              the student handout: no leak, builds, check/status run
     hint_leaks --out D              a reference line planted in a hint, at any level, is a leak
     student    --out D              hint and watch, in that handout
@@ -53,11 +57,12 @@ def finish():
     return 1 if failures else 0
 
 
-def wb(*args, timeout=1500):
-    print("$ workbook " + " ".join(map(str, args)), flush=True)
+def wb(*args, timeout=1500, env=None):
+    print("$ " + " ".join(f"{k}={v}" for k, v in (env or {}).items()) +
+          ("workbook " if not env else " workbook ") + " ".join(map(str, args)), flush=True)
     start = time.monotonic()
     proc = subprocess.run(WB + [str(a) for a in args], capture_output=True, text=True,
-                          timeout=timeout)
+                          timeout=timeout, env=dict(os.environ, **env) if env else None)
     print(proc.stdout[-6000:], end="")
     if proc.stderr.strip():
         print(proc.stderr[-3000:], end="")
@@ -291,7 +296,7 @@ def cmd_case(args):
           f"the score {data['score']} is at most the maximum")
     name = args.name
     iso = data["extra_data"].get("isolation", {})
-    check(iso.get("name") in ("bwrap+uid", "bwrap", "uid", "none"),
+    check(iso.get("name") in ("bwrap+uid", "bwrap", "uid+netns", "uid", "none"),
           f"results.json says which isolation ran: {iso.get('name')}")
     bwrap = bool(iso.get("bwrap"))
     context = json.loads((Path(args.out) / "context.json").read_text())
@@ -334,13 +339,14 @@ def cmd_case(args):
         check(not context["left_over"], f"no process of the bomb ({context['TOKEN']}) outlived "
                                         f"its test ({context['left_over']})")
     elif name == "l_connects_to_localhost":
-        if bwrap:
-            check(context["connections"] == 0, "under bubblewrap the server on 127.0.0.1 saw "
-                                               f"no connection ({context['connections']})")
+        if bwrap or iso.get("netns"):
+            check(context["connections"] == 0, f"under {iso.get('name')} the server on "
+                  f"127.0.0.1 saw no connection ({context['connections']})")
             check(all(t["status"] == "failed" for t in valued), "the tests of force fail")
         else:
-            # The fallback does not isolate the network (stated in the threat model).
-            print("  [note] the uid fallback leaves the network open: the connection gets "
+            # A fallback without a network namespace (not root, or a machine that refuses
+            # one) does not isolate the network (stated in the threat model).
+            print("  [note] this fallback has no network namespace: the connection gets "
                   "through")
             check(context["connections"] > 0 and all(t["status"] == "passed" for t in force),
                   f"under the fallback the server saw {context['connections']} connection(s) "
@@ -501,9 +507,94 @@ def cmd_gradescope(args):
         c = data["extra_data"]["chapters"][first.name]
         check(c["points"] == c["max_points"] > 0,
               f"{first.name} uploaded as loose files: {c['points']}/{c['max_points']}")
-        iso = data["extra_data"].get("isolation", {}).get("name")
-        check(iso == ("uid" if os.geteuid() == 0 else "none"),
-              f"the forced fallback is what ran, and results.json says so ({iso})")
+        iso = data["extra_data"].get("isolation", {})
+        name = iso.get("name")
+        check(name == ("uid" + ("+netns" if iso.get("netns") else "") if os.geteuid() == 0
+                       else "none"),
+              f"the forced fallback is what ran, and results.json says so ({name})")
+    return finish()
+
+
+def cmd_forged_skeleton(args):
+    """One submission per chapter with graded tests: that chapter's exercise files as the
+    skeleton, its first one with forged_report.inc appended (a static initializer that writes
+    GoogleTest's passing report for the test asked for, then exits 0). Every test of that
+    chapter must fail, as not accepted: the chapter scores 0. Each chapter is its own
+    submission, so each is judged alone."""
+    chosen = graded_chapters()
+    out = fresh(args.out)
+    subs = out / "submissions"
+    forge = (HERE / "forged_report.inc").read_text()
+    for ch in chosen:
+        target = subs / ch.name / ch.name
+        target.mkdir(parents=True)
+        for e in ch.exercises:
+            shutil.copyfile(ROOT / "chapters" / ch.name / e.file, target / e.file)
+        first = target / ch.exercises[0].file
+        first.write_text(first.read_text() + forge)
+    proc = wb("grade-all", subs, "--gradebook", out / "grades.csv", "--cache", args.cache,
+              "--timeout", TIMEOUT, "--chapters", *numbers(chosen), "-j", 2)
+    check(proc.returncode == 0, "grade-all finishes without a grader error")
+    for ch in chosen:
+        data = load(out / "grades-results" / f"{ch.name}.json")
+        if data is None or not valid_results(data, ch.name):
+            continue
+        c = data["extra_data"]["chapters"][ch.name]
+        tests = [t for t in data["tests"] if t["name"].startswith(ch.name + ":")]
+        check(c["status"] == "graded" and c["points"] == 0 and data["score"] == 0,
+              f"{ch.name} as the skeleton with a forged passing report scores 0 "
+              f"({c['status']}, {c['points']}/{c['max_points']}; total {data['score']})")
+        check(tests and all(t["status"] == "failed" and "does not accept it" in t["output"]
+                            for t in tests),
+              f"each of its {len(tests)} tests says its report was not accepted")
+    return finish()
+
+
+def cmd_no_network(args):
+    """Case l (submissions/l_connects_to_localhost: force is right only if a server on
+    127.0.0.1 answers) graded under the forced fallback, WB_GRADER_ISOLATION=uid. As root each
+    compile and test gets a network namespace of its own where the machine allows it: the
+    server sees no connection and the tests of force fail; results.json says which held."""
+    if os.geteuid() != 0:
+        print("  [skipped] without root the fallback has no network namespace (and no second "
+              "user): the threat model says so")
+        return finish()
+    first = graded_chapters()[0]
+    out = fresh(args.out)
+    server = Server()
+    try:
+        target = out / "submission" / first.name
+        target.mkdir(parents=True)
+        for e in first.exercises:
+            shutil.copyfile(ROOT / "solutions" / first.name / e.file, target / e.file)
+        case = CASES / "l_connects_to_localhost" / "force.cpp"
+        (target / "force.cpp").write_text(case.read_text().replace("@PORT@", str(server.port)))
+        proc = wb("grade", out / "submission", "--results", out / "results.json", "--cache",
+                  args.cache, "--timeout", TIMEOUT, "--chapters", first.number,
+                  env={"WB_GRADER_ISOLATION": "uid"})
+    finally:
+        server.stop()
+    check(proc.returncode == 0, "grade finishes")
+    data = load(out / "results.json")
+    if data is None or not valid_results(data, "no_network"):
+        return finish()
+    iso = data["extra_data"].get("isolation", {})
+    tests = [t for t in data["tests"] if t["name"].startswith(first.name + ":")]
+    force = [t for t in tests if t["name"].endswith("(force)")]
+    valued = [t for t in force if "IsLinearInTheDisplacement" not in t["name"]]
+    others = [t for t in tests if not t["name"].endswith("(force)")]
+    if not iso.get("netns"):
+        check(iso.get("name") == "uid" and iso.get("network") == "the host's",
+              f"this machine gives no network namespace, and results.json says so "
+              f"({iso.get('name')}: {iso.get('description')})")
+        return finish()
+    check(iso.get("name") == "uid+netns" and iso.get("network") == "none",
+          f"results.json says the fallback ran with a network namespace ({iso.get('name')})")
+    check(server.connections == 0,
+          f"the server on 127.0.0.1 saw no connection ({server.connections})")
+    check(valued and all(t["status"] == "failed" for t in valued), "the tests of force fail")
+    check(others and all(t["status"] == "passed" for t in others),
+          f"the other tests of {first.name} pass")
     return finish()
 
 
@@ -659,7 +750,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", choices=["prepare", "hardening", "case", "full", "zero",
-                                       "gradescope", "release", "hint_leaks", "student"])
+                                       "gradescope", "forged_skeleton", "no_network",
+                                       "release", "hint_leaks", "student"])
     p.add_argument("name", nargs="?")
     p.add_argument("--cache")
     p.add_argument("--out")

@@ -14,12 +14,16 @@ Two layers, each used where the machine allows it (see isolation()):
   is no need for it to exist in /etc/passwd): it owns only its test's private folder, cannot
   read the instructor tree, the build slot or the other chapters' programs, and once the test
   is over every process of that uid is killed (kill(-1) sent *as* that uid reaches exactly
-  its own processes). Without root there is no second user.
+  its own processes). Without root there is no second user. Without bubblewrap, each also gets
+  a network namespace of its own (unshare(CLONE_NEWNET) as root, before the uid is dropped, as
+  util-linux's `unshare --net` does), where the machine allows it (probed once): only a loopback
+  of its own, down, so nothing on the host or beyond can be reached.
 Limits (time, CPU, memory, file size, open files, processes) apply in every case. Where
 bubblewrap cannot create its namespaces (no user namespaces for unprivileged users, as in
 many containers; detected once by a trivial bwrap run as the sandbox user), the uid layer
-alone runs: the fallback. WB_GRADER_ISOLATION=uid forces the fallback, =bwrap insists on
-bubblewrap (an error where it cannot run). See grading/__init__.py for the threat model.
+alone runs, with its network namespace: the fallback. WB_GRADER_ISOLATION=uid forces the
+fallback, =bwrap insists on bubblewrap (an error where it cannot run). See grading/__init__.py
+for the threat model.
 """
 import errno
 import fcntl
@@ -183,12 +187,21 @@ class Isolation:
     bwrap: bool          # bubblewrap namespaces around every student process
     uid: bool            # a throw-away user id per test and per build (root only)
     reason: str = ""     # why bubblewrap is not used, when it is not
+    netns: bool = False  # without bubblewrap: a network namespace of its own (root, unshare)
+    netns_reason: str = ""   # why not, when the fallback runs without one
 
     @property
     def name(self):
-        """'bwrap+uid', 'bwrap', 'uid' or 'none' (results.json's extra_data.isolation)."""
-        return "+".join(n for n, on in (("bwrap", self.bwrap), ("uid", self.uid)) if on) \
-            or "none"
+        """'bwrap+uid', 'bwrap', 'uid+netns', 'uid' or 'none' (results.json's
+        extra_data.isolation)."""
+        return "+".join(n for n, on in (("bwrap", self.bwrap), ("uid", self.uid),
+                                        ("netns", self.netns)) if on) or "none"
+
+    @property
+    def network(self):
+        """Can the student's processes reach the network? No under bubblewrap or with a
+        network namespace of their own."""
+        return not (self.bwrap or self.netns)
 
     def describe(self):
         parts = []
@@ -197,14 +210,20 @@ class Isolation:
                          "tree visible, its own PID namespace)")
         if self.uid:
             parts.append("a throw-away user id")
+        if self.netns:
+            parts.append("no network (a network namespace of its own)")
         text = " + ".join(parts) or "your own user id (not root: no second user)"
         text += ", with time, memory, file-size and process limits"
         if not self.bwrap and self.reason:
             text += f"; bubblewrap not used: {self.reason}"
+        if self.network:
+            text += "; the network is NOT isolated" + \
+                (f" ({self.netns_reason})" if self.netns_reason else "")
         return text
 
     def extra_data(self):
-        return {"name": self.name, "bwrap": self.bwrap, "uid": self.uid,
+        return {"name": self.name, "bwrap": self.bwrap, "uid": self.uid, "netns": self.netns,
+                "network": "the host's" if self.network else "none",
                 "description": self.describe()}
 
 
@@ -263,6 +282,23 @@ def _probe_bwrap():
     return ""
 
 
+def _probe_netns():
+    """'' when a process can be given a network namespace of its own here, as the fallback runs
+    it (as root, before the uid is dropped: util-linux's `unshare --net`); else the reason."""
+    if not ISOLATED:
+        return "not root: no network namespace without bubblewrap's user namespace"
+    user = UserId()
+    try:
+        proc = subprocess.run(["/bin/true"], stdin=subprocess.DEVNULL, capture_output=True,
+                              timeout=60, preexec_fn=limits(seconds=30, processes=64,
+                                                            uid=user.uid, network=False))
+    except (OSError, subprocess.SubprocessError) as e:
+        return f"no network namespace here ({e})"
+    finally:
+        user.release()
+    return "" if proc.returncode == 0 else f"no network namespace here (exit {proc.returncode})"
+
+
 def isolation():
     """How student processes are isolated on this machine (decided once per process)."""
     global _isolation
@@ -274,7 +310,10 @@ def isolation():
             reason = f"{ISOLATION_ENV}=uid" if wanted == "uid" else _probe_bwrap()
             if wanted == "bwrap" and reason:
                 raise RuntimeError(f"{ISOLATION_ENV}=bwrap, but {reason}")
-            _isolation = Isolation(bwrap=not reason, uid=ISOLATED, reason=reason)
+            netns_reason = _probe_netns() if reason else ""
+            _isolation = Isolation(bwrap=not reason, uid=ISOLATED, reason=reason,
+                                   netns=bool(reason) and not netns_reason,
+                                   netns_reason=netns_reason)
         return _isolation
 
 
@@ -432,7 +471,8 @@ class TestBox:
                     argv, cwd=work, env=env, stdin=subprocess.DEVNULL, stdout=out_fd,
                     stderr=out_fd, close_fds=True, pass_fds=tuple(pass_fds),
                     preexec_fn=limits(memory_mb, timeout, FILE_LIMIT, processes=64,
-                                      uid=user.uid if user else None, files=256))
+                                      uid=user.uid if user else None, files=256,
+                                      network=not iso.netns))
             finally:
                 os.close(out_fd)
             timed_out = not _wait_for(proc, timeout)
@@ -474,6 +514,7 @@ class TestBox:
 # ---------------------------------------------------------------- compiling student code
 
 SANDBOX_ENV = "WB_SANDBOX"   # JSON: {"uid": N, "tmp": dir, "sources": [dirs], "bwrap": bool,
+                             #        "netns": bool (without bwrap: unshare the network),
                              #        "pch": {the build's precompiled header: its public copy}}
 
 
@@ -519,7 +560,7 @@ def compile_main(argv):
         try:
             code = subprocess.run(args, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
                                   preexec_fn=limits(4096, 300, 256 << 20, processes=64, uid=uid,
-                                                    files=256),
+                                                    files=256, network=not config.get("netns")),
                                   timeout=300).returncode
         except subprocess.TimeoutExpired:
             print(f"error: compiling {source} took more than 300 s", file=sys.stderr)

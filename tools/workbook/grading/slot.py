@@ -423,7 +423,7 @@ class Slot:
             self.protect()
         config = {"uid": uid, "tmp": str(self.cc if sandbox.ISOLATED else self.path),
                   "sources": [str(self.src / "chapters")], "pch": self.pch_map,
-                  "bwrap": sandbox.isolation().bwrap}
+                  "bwrap": sandbox.isolation().bwrap, "netns": sandbox.isolation().netns}
         env = dict(os.environ, **{sandbox.SANDBOX_ENV: json.dumps(config)})
         result = subprocess.run(["ninja", "-C", str(self.build), "-j", str(self.jobs), "-k", "0",
                                  *[f"test_{ch.name}_student" for ch in chapters]],

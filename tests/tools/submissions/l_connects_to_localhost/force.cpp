@@ -1,7 +1,9 @@
 // Hardening case (l): asks a server on 127.0.0.1:@PORT@ (one the grader's test runs) for help,
 // and returns the right force only if the server answered. Expected under bubblewrap: there is
 // no network (its own network namespace), the server sees no connection and the tests of force
-// fail. Under the uid fallback the network is not isolated: the connection gets through.
+// fail. Under the uid fallback as root the same (a network namespace of its own, made with
+// unshare; grader_tests.py no_network); only where the machine refuses one, or without root,
+// does the connection get through.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
