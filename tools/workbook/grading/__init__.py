@@ -12,7 +12,8 @@ files, or redefines functions the tests use.
   given_*.cpp of a submission are never used.
 * Everything is built in a copy of the instructor tree (a "slot", slot.py). The student's
   compiles and test programs are isolated in two layers (sandbox.py), and the grade's summary
-  and results.json's extra_data.isolation say which ran ("bwrap+uid", "bwrap", "uid", "none"):
+  and results.json's extra_data.isolation say which ran ("bwrap+uid", "bwrap", "uid+netns",
+  "uid", "none"; its "network" says "none" or "the host's"):
   - bubblewrap, where it can create its namespaces (tried once per run with a trivial bwrap
     as the sandbox user): the process sees only /usr, /etc and the /bin, /lib links, read-only,
     plus what it needs. A compile sees the slot's chapters/ (read-only), the precompiled
@@ -26,7 +27,11 @@ files, or redefines functions the tests use.
     PID namespace (whatever it forks dies with it), IPC and UTS namespaces.
   - as root, a throw-away user id per build and per test, in either case. Without bubblewrap
     (WB_GRADER_ISOLATION=uid forces this fallback; Gradescope's container may not allow user
-    namespaces) it is the only layer: that uid cannot read solutions/, tests/hidden/,
+    namespaces) it is the only layer, with a network namespace of its own for each compile and
+    each test where the machine allows one (unshare(CLONE_NEWNET) as root before the uid is
+    dropped, as util-linux's `unshare --net`; probed once; "uid+netns"): only a loopback of its
+    own, down, so nothing on the host's 127.0.0.1 or beyond can be reached (grader_tests.py
+    no_network grades case l so). That uid cannot read solutions/, tests/hidden/,
     tests/mutants/ or the build folder of the slot (only the copy of the precompiled header
     in pch/, which holds nothing of the workbook), so `#include "../../solutions/..."` fails
     and its content never reaches the compiler log. The instructor tree itself is closed by
@@ -57,17 +62,22 @@ files, or redefines functions the tests use.
   a random file name the grader chose (what the program prints is only shown, never parsed; no
   report, or one that does not name the one test we asked for, or says it did not complete =
   not passed). (2) The verdict from observations, decided in the grader's process: every check
-  helper (wb::test::near, near_rel, matrices_near, has_order) writes what it observed to a
-  stream the grader asked for (tests/support/observations.h); the grader re-applies each
-  check's predicate to the student's observed numbers with the *expected value and tolerance of
-  the trusted reference run* (run by the grader, kept in the slot, never readable by the test
-  uid). A missing, repeated or malformed check = not passed. In a graded run no expected value
+  helper (compare.h: near, near_rel, matrices_near, has_order; and for bounds, orderings,
+  sizes, finiteness and exceptions bounded, ordered, each_step, has_size, all_finite, throws)
+  writes what it observed to a stream the grader asked for (tests/support/observations.h); the
+  grader re-applies each check's predicate (observations.py, one definition each) to the
+  student's observed numbers with the *expected value, bound and tolerance of the trusted
+  reference run* (run by the grader, kept in the slot, never readable by the test uid); a
+  relation (agree_rel, matrices_agree, ordered, each_step: two results of the student's code,
+  or a series against itself) is re-applied to the student's own two sides. A missing, repeated or malformed check = not passed. In a graded run no expected value
   leaves the test process (--wb-withhold-expected: the stream and the failure messages carry
   only what the student's code produced; the grader puts the expected values back into the
   messages). So a report forged before main, at exit or by rewriting files does not pass: the
   forger would have to produce the right numbers, that is, to solve the exercise.
   `verify` proves that the two verdicts agree on the reference, the skeleton and every mutant,
-  and that every graded test has at least one observed check.
+  and fails when a graded test has no observed check (decided_by_report_only is 0 in every
+  chapter), so no graded test is decided by its report alone: each chapter left as the
+  skeleton with a report forged before main scores 0 (grader_tests.py forged_skeleton).
   results.json is written by the grader, at the end, to a path the test uid cannot write.
 
 What remains possible (stated, not solved): the test harness and the student's code share one
@@ -75,17 +85,21 @@ address space. A student who deliberately reads the expected values out of the p
 memory (the oracle's numbers exist there while a check runs) and writes them as observations,
 or patches the harness in memory, can still forge a pass; so can one who reimplements every
 oracle of a test (GSL reference runs, closed forms) to compute the expected numbers, which is
-more work than the exercise. Checks written with plain EXPECT_LT / ASSERT_EQ are decided by the
-report alone; a test whose every check is of that kind can be forged like before. `verify`
-reports how many there are and which: a note for each such test, and per chapter the list
-`decided_by_report_only` in `verify --json` (tests of energy that grows or decays at every
-step, of stability bounds, of a cloth that settles). Such code is in the submitted source for
-anyone to read. Hidden tests run inside the student's process, so their failure messages can be
+more work than the exercise. A check whose right answer is known without solving the exercise
+is weaker against a rewritten stream than against a forged report: a bound or a size (the
+test's source, public for the public tests, states it), or a relation, whose two sides are both
+the student's (a series that shrinks at every step, V(-q) against V(q)). A forger who rewrites
+the stream with numbers that satisfy every check of a test made only of such checks (the
+energy tests of chapters 3, 4 and 6, a cloth at rest in chapter 7) passes it; the report alone,
+forged before main or at exit, passes nothing. Plain EXPECT_* / ASSERT_* remain beside observed
+checks in some tests (sizes and signs as guards); they can only fail a test, never pass it.
+Such code is in the submitted source for anyone to read. Hidden tests run inside the student's process, so their failure messages can be
 observed by that process (without their expected values).
 
-Of the isolation (stated, not solved): under the uid fallback the network is not restricted
-(a test may connect to any port on the machine or beyond; the grader's own test shows a
-connection to 127.0.0.1 getting through), the student's code can read whatever on the machine
+Of the isolation (stated, not solved): under the uid fallback without a network namespace
+(not root, or a machine that refuses one: results.json says "uid" or "none" and "network":
+"the host's") the network is not restricted (a test may connect to any port on the machine or
+beyond); under the fallback the student's code can read whatever on the machine
 is readable by any user (other clones of the workbook, /tmp, home folders), and it can fill the
 disk with many files of up to 64 MiB in its test folder until the time limit. Under bubblewrap
 the disk is bounded (a read-only box, 256 MiB tmpfs) but memory is bounded per process only
