@@ -87,6 +87,15 @@ set_tests_properties(workbook.sanitize PROPERTIES LABELS "sanitize" TIMEOUT 3000
 add_test(NAME tools.diagnosis COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_diagnosis.py)
 set_tests_properties(tools.diagnosis PROPERTIES LABELS "tools" TIMEOUT 60)
 
+# The repair search and the sanitizer's report on small wrong solutions of its own
+# (tests/tools/repairs/); after workbook.sanitize, whose build it reuses for the sanitizer case.
+if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/solutions)
+  add_test(NAME tools.repair COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_repair.py
+           ${CMAKE_BINARY_DIR})
+  set_tests_properties(tools.repair PROPERTIES LABELS "tools" TIMEOUT 900 COST 60
+                       DEPENDS workbook.sanitize)
+endif()
+
 # ./workbook simulate: every example of data/scenes/ briefly, the scene files it must refuse
 # (tests/tools/scenes/), and --student on the skeleton (test_simulate.py).
 if(TARGET simulate_reference AND TARGET simulate_student)

@@ -52,12 +52,42 @@ class ChapterResult(ChapterPoints):
         return None
 
 
+def touch_changed_files(chosen, build_dir):
+    """Gives an exercise file whose content changed since the last build the time of now: a
+    file restored from an older copy (mv, cp -p, git stash) keeps its old modification time,
+    and ninja, which compares times, would run the previous program. The content is what
+    counts: build_dir/student-files.json keeps each file's hash."""
+    import hashlib
+    import json
+    import os
+    record = Path(build_dir) / "student-files.json"
+    try:
+        seen = json.loads(record.read_text())
+    except (OSError, ValueError):
+        seen = {}
+    now = {}
+    for ch in chosen:
+        for e in ch.exercises:
+            path = ch.folder / e.file
+            try:
+                digest = hashlib.sha256(path.read_bytes()).hexdigest()
+            except OSError:
+                continue
+            now[str(path)] = digest
+            if str(path) in seen and seen[str(path)] != digest:
+                os.utime(path, None)
+    if now:
+        record.parent.mkdir(parents=True, exist_ok=True)
+        record.write_text(json.dumps({**seen, **now}, indent=1, sort_keys=True) + "\n")
+
+
 def build_chapters(chosen, build_dir):
     """Builds the student's test programs of `chosen` in one build (one configure, both cores
     busy); returns {chapter name: compile error} for those that do not build. Only when that
     build fails is each chapter built on its own, to tell whose error it is (the chapters that
     built are then up to date, and cost nothing)."""
     targets = [f"test_{ch.name}_student" for ch in chosen]
+    touch_changed_files(chosen, build_dir)
     try:
         cmake_build(build_dir, targets=targets, keep_going=True)
         return {}
@@ -77,13 +107,16 @@ def evaluate(chapter, build_dir, jobs, errors=None):
     """Builds (unless build_chapters did, giving its `errors`) and runs the student's tests of
     one chapter (public tests only)."""
     target = f"test_{chapter.name}_student"
+    build_dir = str(build_dir)
     if errors is None:
         errors = build_chapters([chapter], build_dir)
     if chapter.name in errors:
         return ChapterResult(chapter, compile_error=errors[chapter.name])
     program = Path(build_dir) / target
     tests = [t for t in runner.manifest(program) if not t.hidden]
-    return ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs, observe=True))
+    result = ChapterResult(chapter, runner.run_all(program, tests, jobs=jobs, observe=True))
+    result.build_dir = build_dir
+    return result
 
 
 SIGNALS = {11: "segmentation fault", 6: "abort", 8: "floating-point exception", 7: "bus error",
@@ -101,12 +134,36 @@ def crash_sentence(ch, e, crashed, total):
             f"./workbook hint {ch.number} {e.name}")
 
 
+TWO_ANSWERS = "the same input twice gave two different answers"
+
+
+def sanitizer_reports(r, build_dir):
+    """{test: the sanitizer's sentence} for the failing public tests that crashed, timed out
+    or gave two answers to one input, re-run in a sanitizer build (repair/sanitized.py); {}
+    when there are none or the build cannot be made. "State kept between calls" is only
+    believed when that run is clean."""
+    if r.compile_error or build_dir is None:
+        return {}
+    suspects = [o.test for o in r.outcomes if o.status in ("crashed", "timeout") and
+                not o.message.startswith(runner.PASSED_THEN_EXIT) or
+                (o.status == "failed" and TWO_ANSWERS in (o.message or ""))]
+    if not suspects:
+        return {}
+    from .repair import sanitized
+    try:
+        return {k: v for k, v in sanitized.rerun(r.chapter, suspects, build_dir).items() if v}
+    except WorkbookError as err:
+        say(f"  (the sanitizer build failed, so no report of it: {str(err).splitlines()[0]})")
+        return {}
+
+
 def print_chapter(r, explain=None):
     """The chapter's exercises, and per failing exercise: the diagnosis once, the first failing
     test's message, the other failing tests' first lines. explain = (build_dir, show) also runs
     the repair search for each failing exercise."""
     ch = r.chapter
     notes = diagnosis.chapter_feedback(ch, r.outcomes) if not r.compile_error else {}
+    reports = sanitizer_reports(r, explain[0] if explain else getattr(r, "build_dir", None))
     say(f"\nChapter {ch.number}: {ch.title}")
     if r.compile_error:
         say("  your code does not compile:")
@@ -135,6 +192,12 @@ def print_chapter(r, explain=None):
                    not o.message.startswith(runner.PASSED_THEN_EXIT)]
         if crashed:
             say("         " + crash_sentence(ch, e, crashed, len(results)))
+        for report in dict.fromkeys(reports[o.test.name] for o in failing
+                                    if reports.get(o.test.name)):   # each report once
+            first_line, *more = report.splitlines()
+            say("         " + first_line)
+            for line in more:
+                say("             " + line.strip())
         said = set()
         for line in (l for o in failing if o.test.name in notes for l in notes[o.test.name].lines
                      if notes[o.test.name].mistakes):
@@ -147,6 +210,8 @@ def print_chapter(r, explain=None):
                 continue
             text = runner.clean_message(o.message) if o.status in ("failed", "not_implemented") \
                 else o.message
+            if reports.get(o.test.name) and TWO_ANSWERS in text:   # not state: memory
+                text = text.replace("state kept between calls", "see the sanitizer's report above")
             failures = text.split("\n\n")
             note = notes.get(o.test.name)
             lines = diagnosis.annotate("\n".join(failures[0].splitlines()[:6]), note).splitlines()

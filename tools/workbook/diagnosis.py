@@ -177,6 +177,21 @@ def where(o, bad):
     return f"{len(bad)} of {n} entries differ" if n > 1 else ""
 
 
+def float_precision(o):
+    """A sentence when every entry agrees with the expected one to about 6-9 digits and no
+    better: the arithmetic of a float (or a value rounded through one), not a wrong formula."""
+    if o.predicate not in ("abs", "rel", "matrix") or not o.expected or o.tol >= 1e-6:
+        return None
+    scale = max(abs(e) for e in o.expected) or 1.0
+    rel = [abs(g - e) / max(abs(e), 1e-12 * scale) for e, g in zip(o.expected, o.got)
+           if abs(e) > 1e-9 * scale]
+    if not rel or max(rel) > 1e-5 or max(rel) < 1e-10:
+        return None
+    return (f"float precision? every entry agrees to about {-math.log10(max(rel)):.0f} digits "
+            f"and no better (the largest difference is {max(rel):.1e} relative): a float, or a "
+            "value passed through one, where a double is due")
+
+
 def facts(o):
     """What a failed observation's numbers show, as short sentences."""
     out = []
@@ -187,6 +202,9 @@ def facts(o):
         i = bad_values[0]
         return [f"the first non-finite value is entry {i} of {len(o.got)}" +
                 (" (in a series: step " + str(i) + ")" if o.expected_rows == len(o.got) else "")]
+    precision = float_precision(o)
+    if precision:
+        return [precision]
     r = constant_factor(o.expected, o.got)
     if r is not None:
         out.append(f"got = {describe_factor(r)} x expected" +

@@ -105,13 +105,17 @@ class Builder:
     """Compiles and links candidates of one exercise file the way the student build compiles
     that file and links that chapter's test program."""
 
-    def __init__(self, build_dir, source_path, program, work):
+    def __init__(self, build_dir, source_path, program, work, command_source=None):
+        """command_source: the file whose compile command is borrowed (default source_path
+        itself; a file outside the build, a test's own wrong solution, borrows the one of
+        the solution it stands for)."""
         self.build_dir = Path(build_dir)
         self.source_path = Path(source_path).resolve()
         self.program = program
         self.work = Path(work)
         self.work.mkdir(parents=True, exist_ok=True)
-        self.compile_cmd = compile_command(self.build_dir, self.source_path)
+        self.compile_cmd = compile_command(self.build_dir,
+                                           Path(command_source or source_path).resolve())
         self.link_cmd = link_command(self.build_dir, program)
 
     def compile(self, cpp, obj, optimise="-O1"):

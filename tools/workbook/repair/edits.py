@@ -15,6 +15,10 @@ INTEGER = re.compile(r"^(int|long|long long|unsigned( int| long)?|short|std::siz
                      r"unsigned long|long int|std::ptrdiff_t|ptrdiff_t)$")
 
 
+LOOP_RULES = {"term_dropped", "literal_value", "compare_strict", "compare_strict_gt", "variable",
+              "loop_bound", "factor_too_many", "plus_minus"}
+
+
 @dataclass(frozen=True)
 class Edit:
     start: int
@@ -40,6 +44,7 @@ def generate(src, rule_table, functions=None):
     without duplicates (the same splice from two rules keeps the cheaper)."""
     out = {}
     ctx = Context(src, functions)
+    loops = [c for n in ctx.nodes if n.kind == "FOR_STMT" for c in n.children[1:2]]
     for rule in rule_table:
         gen = GENERATORS.get(rule["match"])
         if gen is None:
@@ -48,7 +53,10 @@ def generate(src, rule_table, functions=None):
             start, end, text = item[:3]
             if src.text[start:end] == text:
                 continue
-            e = Edit(start, end, text, rule["id"], rule["kind"], int(rule.get("cost", 2)),
+            kind = rule["kind"]
+            if rule["id"] in LOOP_RULES and any(c.start <= start and end <= c.end for c in loops):
+                kind = "this loop's bound"   # a slip in a for condition is the loop's bound
+            e = Edit(start, end, text, rule["id"], kind, int(rule.get("cost", 2)),
                      src.text[start:end], item[3] if len(item) > 3 else (start, end))
             key = (start, end, text)
             if key not in out or out[key].cost > e.cost:
@@ -483,10 +491,10 @@ def gen_index_stride(ctx, rule):
             elif ctx.text(y).strip() == s:
                 yield n.start, n.end, ctx.text(x)
         elif p and p[0] == "+" and len(p[3]) == 2:
-            x, y = p[3]
-            px = operator_parts(ctx, inner(x))
-            if px and px[0] == "*" and len(px[3]) == 2 and ctx.text(px[3][0]).strip() == s:
-                yield n.start, n.end, f"{ctx.text(px[3][1])} + {s} * {simple(ctx, y)}"
+            for x, y in (p[3], p[3][::-1]):   # s * a + b -> a + s * b, either order
+                px = operator_parts(ctx, inner(x))
+                if px and px[0] == "*" and len(px[3]) == 2 and ctx.text(px[3][0]).strip() == s:
+                    yield n.start, n.end, f"{ctx.text(px[3][1])} + {s} * {simple(ctx, y)}"
         elif n.kind in ("DECL_REF_EXPR", "ARRAY_SUBSCRIPT_EXPR") and index_position(ctx, n):
             yield n.start, n.end, f"{s} * {ctx.text(n)}"
 

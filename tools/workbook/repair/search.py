@@ -26,6 +26,7 @@ class Target:
     work: Path              # where the chunks are built
     extra_rules: list = field(default_factory=list)
     display: str = ""       # the path shown to the student (chapters/NN/FILE.cpp)
+    command_source: Path = None   # whose compile command to borrow (batch.Builder)
 
 
 @dataclass
@@ -68,7 +69,8 @@ def progress(text, quiet):
 
 def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=False):
     start = time.monotonic()
-    builder = batch.Builder(target.build_dir, target.path, target.program, target.work)
+    builder = batch.Builder(target.build_dir, target.path, target.program, target.work,
+                            target.command_source)
     flags = source.compile_flags(builder.compile_cmd["command"])
     src = source.Source(target.path, flags)
     if src.errors:

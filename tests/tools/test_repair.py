@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Tests of the feedback that points at the student's line (tools/workbook/repair/), on small
+wrong solutions written for these tests (tests/tools/repairs/: none is a catalogued mutant):
+the repair search names the line and the kind of a sign, an index and a loop-bound slip; a
+float computation is named as such; a loop that runs past the end is named with its line by
+the sanitizer build; check's layout (one diagnosis, one crash sentence). Run by ctest
+(tools.repair) with the build folder: python3 test_repair.py BUILD_DIR."""
+import io
+import sys
+import tempfile
+import unittest
+from contextlib import redirect_stdout
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
+from workbook import common, diagnosis, runner  # noqa: E402
+from workbook.repair import batch, feedback, sanitized, search, source  # noqa: E402
+
+BUILD = Path(sys.argv.pop(1) if len(sys.argv) > 1 else ROOT / "build").resolve()
+CASES = ROOT / "tests" / "tools" / "repairs"
+
+
+def chapter_of(name):
+    return common.find_chapter(name)
+
+
+def public_tests(build, chapter, exercise):
+    program = build / f"test_{chapter.name}_reference"
+    return [t for t in runner.manifest(program) if t.exercise == exercise and not t.hidden]
+
+
+def built(build, chapter_name):
+    return (build / f"test_{chapter_of(chapter_name).name}_reference").is_file()
+
+
+def search_case(case, chapter_name, tmp):
+    ch = chapter_of(chapter_name)
+    exercise = case.split(".")[0]
+    e = ch.exercise(exercise)
+    target = search.Target(CASES / f"{case}.cpp", exercise,
+                           [t.name for t in public_tests(BUILD, ch, exercise)], BUILD,
+                           f"test_{ch.name}_reference", Path(tmp), e.repair_rules,
+                           command_source=ROOT / "solutions" / ch.name / e.file)
+    return search.search(target, budget=240, quiet=True)
+
+
+def build_alone(build, case, chapter_name, tmp):
+    """The test program of a chapter with one case file in place of its exercise (compiled
+    as it is, so that a report names the case file's own lines)."""
+    ch = chapter_of(chapter_name)
+    e = ch.exercise(case.split(".")[0])
+    b = batch.Builder(build, CASES / f"{case}.cpp", f"test_{ch.name}_reference", Path(tmp),
+                      command_source=ROOT / "solutions" / ch.name / e.file)
+    ok, err = b.compile(CASES / f"{case}.cpp", Path(tmp) / "case.o", optimise="-O1")
+    assert ok, err
+    ok, err = b.link(Path(tmp) / "case.o", Path(tmp) / "case.exe")
+    assert ok, err
+    return Path(tmp) / "case.exe", ch, e
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class RepairSearch(unittest.TestCase):
+    def check(self, case, chapter, line, kind_words):
+        if not built(BUILD, chapter):
+            self.skipTest(f"chapter {chapter} is not in this build")
+        with tempfile.TemporaryDirectory(prefix="wb-repair-test-") as tmp:
+            result = search_case(case, chapter, tmp)
+        self.assertTrue(result.found, f"no repair of {case} ({result.tried} tried, {result.note})")
+        best = result.repairs[0]
+        self.assertEqual(best.lines, (line,), f"{case}: the best repair is at {best.lines}")
+        kinds = " ".join(e.kind for e in best.edits)
+        self.assertTrue(any(w in kinds for w in kind_words), f"{case}: kind {kinds!r}")
+        text = "\n".join(feedback.lines(result, f"tests/tools/repairs/{case}.cpp", show=True))
+        self.assertIn(f"{case}.cpp:{line}", text)
+        original = (CASES / f"{case}.cpp").read_text().splitlines()[line - 1].strip()
+        self.assertIn(f"- {original}", text)   # the student's own line, and its edit
+        print(f"\n{case}:\n{text}")
+        return result
+
+    def test_a_sign(self):
+        self.check("exact_solution.sign_of_the_sine_term", "01", 12, ["sign"])
+
+    def test_an_index(self):
+        self.check("mass_matrix.coordinate_times_three", "06", 14, ["index"])
+
+    def test_a_loop_bound(self):
+        self.check("assemble_forces.last_spring_left_out", "06", 12, ["loop's bound"])
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class FloatPrecision(unittest.TestCase):
+    def test_a_float_computation_is_named(self):
+        if not built(BUILD, "01"):
+            self.skipTest("chapter 01 is not in this build")
+        with tempfile.TemporaryDirectory(prefix="wb-float-test-") as tmp:
+            program, ch, e = build_alone(BUILD, "exact_solution.in_single_precision", "01", tmp)
+            facts = []
+            for t in public_tests(BUILD, ch, e.name):
+                o = runner.run_one(program, t, observe=True)
+                facts += [f for obs in o.observations if not obs.passed
+                          for f in diagnosis.facts(obs)]
+        self.assertTrue(facts, "the float version fails no check")
+        named = [f for f in facts if f.startswith("float precision?")]
+        # the checks of one step are named; a long run's phase error is a factor, not 1
+        self.assertGreater(len(named), len(facts) / 2, facts)
+        self.assertFalse([f for f in facts if f.startswith("got = 1 x")], facts)
+        print("\n" + named[0])
+
+
+ASAN = BUILD.with_name(BUILD.name + "-asan")
+
+
+@unittest.skipUnless((ASAN / "compile_commands.json").is_file(),
+                     f"no sanitizer build in {ASAN} (ctest makes it in workbook.sanitize)")
+class Sanitizer(unittest.TestCase):
+    def test_a_loop_past_the_end_is_named_with_its_line(self):
+        case = "heun_step.loop_one_past_the_end"
+        if not built(ASAN, "04"):
+            self.skipTest("chapter 04 is not in the sanitizer build")
+        with tempfile.TemporaryDirectory(prefix="wb-asan-test-") as tmp:
+            program, ch, e = build_alone(ASAN, case, "04", tmp)
+            env = dict(__import__("os").environ, **sanitized.ENV)
+            test = public_tests(BUILD, ch, e.name)[0]
+            output = sanitized.run_output(program, test.name, 120, env)
+        files = {str((CASES / f"{case}.cpp").resolve()): f"{case}.cpp"}
+        sentence = sanitized.reduce(output, ch, files)
+        self.assertIsNotNone(sentence, output[-2000:])
+        self.assertIn(f"{case}.cpp:15", sentence)
+        self.assertIn("y.q(i) = y.q(i)", sentence)   # the student's line itself
+        print("\n" + sentence)
+
+    def test_a_clean_run_says_nothing(self):
+        ch = chapter_of("04")
+        self.assertIsNone(sanitized.reduce("[  PASSED  ] 1 test.\n", ch, {}))
+
+
+class CheckLayout(unittest.TestCase):
+    """check prints a crash once per exercise, in one sentence, and no framework banner."""
+
+    def test_a_crash_is_one_sentence(self):
+        from workbook.cmd_check import ChapterResult, print_chapter
+        ch = chapter_of("06")
+        tests = [t for t in runner.tests_from_source(ch) if t.exercise == "assemble_stiffness"
+                 and not t.hidden]
+        banner = ("the test program stopped (signal 11) before reporting:\nRunning main() from "
+                  "gtest_main.cc\n[==========] Running 1 test from 1 test suite.")
+        r = ChapterResult(ch, [runner.Outcome(t, "crashed", banner) for t in tests])
+        out = io.StringIO()
+        with redirect_stdout(out):
+            print_chapter(r)
+        text = out.getvalue()
+        self.assertEqual(text.count("your code crashed (segmentation fault) in every test of "
+                                    "assemble_stiffness"), 1, text)
+        self.assertIn("an index out of range is the usual cause", text)
+        self.assertIn("./workbook hint 06 assemble_stiffness", text)
+        self.assertNotIn("gtest_main", text)
+        self.assertNotIn("signal 11", text)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
