@@ -232,6 +232,9 @@ def print_chapter(r, explain=None):
             for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", explain[1],
                                        f"./workbook hint {ch.number} {e.name}"):
                 say("         " + line)
+            png, why = feedback.picture(ch, e, explain[0])
+            if png:
+                say(f"         a picture of what your {e.name} does, beside the true solution: {png}")
 
 
 def write_report(path, results):

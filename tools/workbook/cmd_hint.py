@@ -85,6 +85,11 @@ def search_repair(ch, e, r, args):
     command = f"./workbook hint {ch.number} {e.name}"
     for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", args.show, command):
         say(line)
+    png, why = feedback.picture(ch, e, args.build_dir)
+    if png:
+        say(f"a picture of what your {e.name} does, beside the true solution: {png}")
+    elif why:
+        say(f"(no picture of your {e.name}: {why})")
     if result.found:
         say(f"(the written hints of {e.name}: {command} --no-search)")
     return result.found

@@ -134,6 +134,7 @@ def write_handout(out, chosen):
     copy_tree(ROOT / "tools", out / "tools",
               lambda rel: not (rel.parts[:2] == ("workbook", "grading")
                                or rel.parts == ("packages", "grader.txt")
+                               or rel.parts == ("workbook", "repair", "evaluate.py")  # verify's
                                or (rel.parts[0] == "workbook" and len(rel.parts) == 2
                                    and rel.parts[1] in INSTRUCTOR_MODULES)))
     cli = out / "tools" / "workbook" / "cli.py"
@@ -219,7 +220,7 @@ def leak_check(out):
     """([problems], [notes]) for the handout in `out`."""
     problems, notes = [], []
     for rel in ("solutions", "tests/hidden", "tests/mutants", "tests/tools",
-                "tools/workbook/grading", *[f"tools/workbook/{m}" for m in INSTRUCTOR_MODULES]):
+                "tools/workbook/grading", "tools/workbook/repair/evaluate.py", *[f"tools/workbook/{m}" for m in INSTRUCTOR_MODULES]):
         if (out / rel).exists():
             problems.append(f"{rel} is in the handout")
     secret_files = [p for d in ("solutions", "tests/hidden", "tests/mutants")

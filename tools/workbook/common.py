@@ -29,6 +29,7 @@ class Exercise:
     hints: list = field(default_factory=list)
     optional: bool = False   # a bonus exercise: graded, but never "the next one to do"
     repair_rules: list = field(default_factory=list)   # the repair search's rules of its own
+    figure: str = ""         # the figure drawn from this exercise (figures --list), if any
 
 
 @dataclass
@@ -61,7 +62,8 @@ def chapters(root=ROOT):
         except json.JSONDecodeError as e:
             raise WorkbookError(f"{data_file} is not valid JSON: {e}")
         exercises = [Exercise(x["name"], x["file"], x.get("equation", ""), x.get("hints", []),
-                              bool(x.get("optional", False)), x.get("repair_rules", []))
+                              bool(x.get("optional", False)), x.get("repair_rules", []),
+                              x.get("figure", ""))
                      for x in data.get("exercises", [])]
         found.append(Chapter(folder.name, data.get("title", folder.name), exercises))
     return found

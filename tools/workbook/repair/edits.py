@@ -583,6 +583,33 @@ def gen_swap_statements(ctx, rule):
             yield ra[0], rb[1], tb + ctx.src.text[ra[1]:rb[0]] + ta
 
 
+def gen_move_statement(ctx, rule):
+    """A statement moved over two or more of its neighbours (a step done at the wrong time:
+    the drift before the kick, the force after the move)."""
+    for n in ctx.nodes:
+        if n.kind != "COMPOUND_STMT":
+            continue
+        stmts = [s for s in n.children]
+        for i, a in enumerate(stmts):
+            if a.kind in ("RETURN_STMT", "DECL_STMT"):
+                continue
+            ra = statement_range(ctx, a)
+            for j, b in enumerate(stmts):
+                if abs(i - j) < 2 or b.kind == "RETURN_STMT" or (j > i and any(
+                        x.kind == "RETURN_STMT" for x in stmts[i + 1:j + 1])):
+                    continue
+                between = stmts[j:i] if j < i else stmts[i + 1:j + 1]
+                if any(declared_names(ctx, x) & used_names(ctx, a) for x in between):
+                    continue
+                rb = statement_range(ctx, b)
+                ta = ctx.src.text[ra[0]:ra[1]]
+                indent = ctx.src.text[ctx.src.text.rfind("\n", 0, ra[0]) + 1:ra[0]]
+                if j < i:   # a moves before b
+                    yield rb[0], ra[1], ta + "\n" + indent + ctx.src.text[rb[0]:ra[0]].rstrip()
+                else:       # a moves after b
+                    yield ra[0], rb[1], ctx.src.text[ra[1]:rb[1]].lstrip() + "\n" + indent + ta
+
+
 def gen_drop_statement(ctx, rule):
     for n in ctx.nodes:
         if n.kind != "COMPOUND_STMT":
@@ -618,5 +645,6 @@ GENERATORS = {
     "index_stride": gen_index_stride, "swap_method": gen_swap_method,
     "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
     "drop_term": gen_drop_term, "swap_statements": gen_swap_statements,
+    "move_statement": gen_move_statement,
     "drop_statement": gen_drop_statement, "drop_static": gen_drop_static,
 }

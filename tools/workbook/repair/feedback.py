@@ -83,3 +83,28 @@ def describe(src, repair, display, show):
 
 def shorten(text, n=60):
     return text if len(text) <= n else text[:n - 3] + "..."
+
+
+def picture(chapter, exercise, build_dir):
+    """The exercise's figure drawn from the student's code (plots/, the article's parameters,
+    the true solution beside it) into plots/out/student/: (path of the PNG, None) or (None,
+    why not)."""
+    import subprocess
+    from ..common import WorkbookError, cmake_build, exe
+    if not exercise.figure:
+        return None, None
+    try:
+        cmake_build(build_dir, targets=["figures_student"])
+    except WorkbookError as e:
+        return None, "the figure program does not build: " + str(e).splitlines()[0]
+    out = ROOT / "plots" / "out" / "student"
+    out.mkdir(parents=True, exist_ok=True)
+    before = {p: p.stat().st_mtime for p in out.glob("*.png")}
+    proc = subprocess.run([str(exe(build_dir, "figures_student")), "--out", str(out), "--only",
+                           exercise.figure], capture_output=True, text=True, timeout=300)
+    drawn = [l.split()[1] for l in proc.stdout.splitlines() if l.startswith("drew ")]
+    pngs = sorted(p for p in out.glob("*.png") if before.get(p) != p.stat().st_mtime)
+    if proc.returncode != 0 or not drawn or not pngs or pngs[0].stat().st_size == 0:
+        return None, ("the figure needs exercises of yours that are not written yet" if
+                      "skipped" in proc.stdout else (proc.stderr.strip().splitlines() or ["?"])[-1])
+    return pngs[0], None
