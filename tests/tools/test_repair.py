@@ -136,7 +136,8 @@ class Sanitizer(unittest.TestCase):
 
 
 class CheckLayout(unittest.TestCase):
-    """check prints a crash once per exercise, in one sentence, and no framework banner."""
+    """check prints a crash once per exercise, in one sentence, and no framework banner; the
+    named mistake once per exercise; and rebuilds a file put back with an older time."""
 
     def test_a_crash_is_one_sentence(self):
         from workbook.cmd_check import ChapterResult, print_chapter
@@ -156,6 +157,54 @@ class CheckLayout(unittest.TestCase):
         self.assertIn("./workbook hint 06 assemble_stiffness", text)
         self.assertNotIn("gtest_main", text)
         self.assertNotIn("signal 11", text)
+
+
+    def test_the_named_mistake_is_said_once_per_exercise(self):
+        from workbook import cmd_check
+        from workbook.cmd_check import ChapterResult, print_chapter
+        ch = chapter_of("01")
+        tests = [t for t in runner.tests_from_source(ch) if t.exercise == "force" and not t.hidden]
+        r = ChapterResult(ch, [runner.Outcome(t, "failed", f"{t.name}: expected -6, got 6")
+                               for t in tests])
+        line = 'looks like "wrong_sign": the force has the wrong sign'
+        notes = {t.name: diagnosis.Note([line], None, ["force.wrong_sign"]) for t in tests}
+        real = cmd_check.diagnosis.chapter_feedback
+        cmd_check.diagnosis.chapter_feedback = lambda chapter, outcomes: notes
+        try:
+            out = io.StringIO()
+            with redirect_stdout(out):
+                print_chapter(r)
+        finally:
+            cmd_check.diagnosis.chapter_feedback = real
+        text = out.getvalue()
+        self.assertGreater(len(tests), 1)
+        self.assertEqual(text.count(line), 1, text)
+        for t in tests:   # every failing test still has its line
+            self.assertIn(t.name, text)
+
+    def test_a_restored_older_file_is_rebuilt(self):
+        """An exercise file whose content changed gets the time of now, even when the copy
+        put back is older than the program (mv, cp -p): ninja compares times."""
+        import os
+        import time
+        from workbook.cmd_check import touch_changed_files
+        with tempfile.TemporaryDirectory(prefix="wb-mtime-") as tmp:
+            folder = Path(tmp) / "chapters" / "01_x"
+            folder.mkdir(parents=True)
+            class Here(common.Chapter):
+                folder = folder
+            ch = Here("01_x", "x", [common.Exercise("force", "force.cpp")])
+            path = folder / "force.cpp"
+            path.write_text("double force() { return 1; }\n")
+            touch_changed_files([ch], Path(tmp) / "build")
+            path.write_text("double force() { return 2; }\n")
+            old = time.time() - 3600
+            os.utime(path, (old, old))   # as `touch -d '1 hour ago'` leaves it
+            touch_changed_files([ch], Path(tmp) / "build")
+            self.assertGreater(path.stat().st_mtime, old + 3000)
+            os.utime(path, (old, old))   # unchanged content: left alone
+            touch_changed_files([ch], Path(tmp) / "build")
+            self.assertAlmostEqual(path.stat().st_mtime, old, delta=1)
 
 
 if __name__ == "__main__":
