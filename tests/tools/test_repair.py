@@ -191,8 +191,10 @@ class CheckLayout(unittest.TestCase):
         with tempfile.TemporaryDirectory(prefix="wb-mtime-") as tmp:
             folder = Path(tmp) / "chapters" / "01_x"
             folder.mkdir(parents=True)
+            here = folder
+
             class Here(common.Chapter):
-                folder = folder
+                folder = here
             ch = Here("01_x", "x", [common.Exercise("force", "force.cpp")])
             path = folder / "force.cpp"
             path.write_text("double force() { return 1; }\n")
