@@ -89,11 +89,12 @@ class Bounds(unittest.TestCase):
         self.assertFalse(ok)
         self.assertIn("not below", why)
 
-    def test_the_withheld_bound_is_put_back_in_the_message(self):
-        trusted = [obs("relative error", [1e-2], [1e-4], predicate="<", tol=0.0)]
-        observed = [obs("relative error", [], [0.5], predicate="<", tol=0.0)]
-        text = observations.restore_expected("relative error: expected (withheld), got 0.5",
-                                             trusted, observed)
+    def test_a_withheld_bound_is_described_from_the_record(self):
+        trusted = [obs("relative error", [1e-2], [1e-4], predicate="<", tol=0.0, hint="")]
+        observed = observations.with_trusted_expectations(
+            [obs("relative error", [], [0.5], predicate="<", tol=0.0)], trusted)
+        text = observations.graded_message("relative error: expected (withheld), got 0.5",
+                                           trusted, observed)
         self.assertEqual(text, "relative error: expected below 0.01, got 0.5")
 
     def test_a_mistakes_series_is_matched_to_rounding(self):
@@ -133,10 +134,22 @@ class Verdict(unittest.TestCase):
         with self.assertRaises(observations.Tampered):
             observations.parse("not json\n")
 
-    def test_withheld_values_are_put_back_into_the_message(self):
-        message = "f(q = 2): expected (withheld), got 6\n  hint: a hint"
-        fixed = observations.restore_expected(message, self.trusted, [obs("f(q = 2)", [], [6.0])])
-        self.assertIn("f(q = 2): expected -6 (tolerance 1e-12, relative), got 6", fixed)
+    def test_a_graded_message_is_built_from_the_records_not_the_text(self):
+        # The process's wording does not matter (rewording compare.cpp breaks nothing): the
+        # line comes from the trusted record's label, expected value and tolerance.
+        message = "whatever the test printed: (withheld)"
+        observed = observations.with_trusted_expectations([obs("f(q = 2)", [], [6.0])],
+                                                          self.trusted)
+        fixed = observations.graded_message(message, self.trusted, observed)
+        self.assertEqual(fixed, "f(q = 2): expected -6 (tolerance 1e-12, relative), got 6\n"
+                                "  hint: a hint")
+        self.assertEqual(observations.graded_message("an exception", self.trusted, [
+            obs("f(q = 2)", [-6.0], [-6.0])]), "an exception")
+
+    def test_a_matrix_names_its_first_failing_entry(self):
+        o = obs("K", [1.0, 2.0, 3.0, 4.0], [1.0, 2.0, 3.5, 4.0], "matrix", rows=2)
+        self.assertEqual(observations.describe(o),
+                         "K, entry (0, 1): expected 3 (tolerance 1e-12), got 3.5")
 
 
 class Diagnosis(unittest.TestCase):

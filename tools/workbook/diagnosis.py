@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 
-from .observations import Observation, matches
+from .observations import Observation, failing_entries, matches
 
 FILE = "mistakes.json"
 
@@ -141,15 +141,8 @@ def describe_factor(r):
 
 
 def differing(o):
-    """Indices of the entries that fail the check's tolerance (entry-wise)."""
-    scale = max([1.0] + [abs(e) for e in o.expected]) if o.predicate == "matrix" else None
-    bad = []
-    for i, (e, g) in enumerate(zip(o.expected, o.got)):
-        bound = o.tol * (scale if scale is not None else
-                         (1.0 if o.predicate == "abs" else max(abs(e), o.floor)))
-        if not abs(g - e) <= bound:
-            bad.append(i)
-    return bad
+    """Indices of the entries that fail the check's tolerance (its own predicate's rule)."""
+    return failing_entries(o)
 
 
 def where(o, bad):

@@ -118,25 +118,31 @@ def holds(predicate, e, g, tol):
     return g >= e - slack    # ">=": and NaN on either side fails every one, as in C++
 
 
+def entry_holds(predicate, e, g, tol, floor, scale=1.0):
+    """One entry of a check: the rule of each predicate, written once (compare.cpp's
+    helpers record, this judges; satisfies and the diagnosis's differing entries use it).
+    scale: the largest |expected| (at least 1) of a "matrix" check."""
+    if predicate in ORDERS:
+        return holds(predicate, e, g, tol)
+    if predicate == "matrix":
+        return math.isfinite(g) and abs(g - e) <= tol * scale
+    bound = tol if predicate == "abs" else tol * max(abs(e), floor)
+    return abs(g - e) <= bound      # NaN fails, as in C++
+
+
+def matrix_scale(expected):
+    return max([1.0] + [abs(e) for e in expected])
+
+
 def satisfies(predicate, expected, expected_rows, got, rows, tol, floor):
     """The C++ helper's verdict (compare.cpp) on these numbers."""
-    if predicate in ORDERS:
-        return rows == expected_rows and len(got) == len(expected) and \
-            all(holds(predicate, e, g, tol) for e, g in zip(expected, got))
-    if predicate == "matrix":
+    if predicate in ORDERS or predicate == "matrix":
         if rows != expected_rows or len(got) != len(expected):
             return False
-        if not all(math.isfinite(g) for g in got):
-            return False
-        scale = max([1.0] + [abs(e) for e in expected])
-        return all(abs(g - e) <= tol * scale for g, e in zip(got, expected))
-    if len(got) != len(expected):
+    elif len(got) != len(expected):
         return False
-    for g, e in zip(got, expected):
-        bound = tol if predicate == "abs" else tol * max(abs(e), floor)
-        if not abs(g - e) <= bound:      # NaN fails, as in C++
-            return False
-    return True
+    scale = matrix_scale(expected) if predicate == "matrix" else 1.0
+    return all(entry_holds(predicate, e, g, tol, floor, scale) for e, g in zip(expected, got))
 
 
 def agrees(trusted, observed):
@@ -206,32 +212,52 @@ def with_trusted_expectations(observed, trusted):
     return observed
 
 
-def restore_expected(message, trusted, observed):
-    """A graded run's failure message with the trusted run's expected values put back where
-    the test process withheld them ("label: expected (withheld), got ...")."""
-    import re
+def failing_entries(o):
+    """Indices of the entries of an observation that fail its own check (its predicate)."""
+    scale = matrix_scale(o.expected) if o.predicate == "matrix" else 1.0
+    return [i for i, (e, g) in enumerate(zip(o.expected, o.got))
+            if not entry_holds(o.predicate, e, g, o.tol, o.floor, scale)]
+
+
+def describe(o):
+    """A failed check as one line, from its record alone (label, expected, got, tolerance):
+    what the grader shows where the test process withheld the expected values."""
+    if o.rows != o.expected_rows or len(o.got) != len(o.expected):
+        return (f"{o.label}: expected {len(o.expected)} entries ({o.expected_rows} rows), "
+                f"got {len(o.got)} ({o.rows} rows)")
+    if o.relation:
+        return f"{o.label}: the two results of your code differ: {show(o.expected)} and {show(o.got)}"
+    bad = failing_entries(o) or [0]
+    order = ORDERS.get(o.predicate)
+    where = ""
+    if len(o.got) > 1:
+        i = bad[0]
+        rows = o.expected_rows or 1
+        where = (f", entry ({i % rows}, {i // rows})" if rows > 1 and len(o.got) > rows
+                 else f", entry {i}") + (f" (and {len(bad) - 1} more)" if len(bad) > 1 else "")
+    i = bad[0]
+    if order:
+        slack = f" (relative slack {o.tol:.3g})" if o.tol else ""
+        return f"{o.label}{where}: expected {order} {o.expected[i]:.12g}{slack}, got {o.got[i]:.12g}"
+    kind = ", relative" if o.predicate == "rel" else ""
+    return (f"{o.label}{where}: expected {o.expected[i]:.12g} (tolerance {o.tol:.3g}{kind}), "
+            f"got {o.got[i]:.12g}")
+
+
+def graded_message(message, trusted, observed):
+    """A graded run's failure message: the failed checks described from their records (the
+    trusted run's expected values, the student's numbers), each with its hint; the test
+    process's own text only where no observed check failed (an exception, a crash)."""
     by_key = {o.key: o for o in observed}
+    lines = []
     for t in trusted:
         o = by_key.get(t.key)
-        if o is None or t.relation or agrees(t, o):
+        if o is None or agrees(t, o):
             continue
-        pattern = re.escape(t.check) + r"(, entry \((\d+), (\d+)\))?: expected \(withheld\)"
-
-        def put(m, t=t):
-            order = ORDERS.get(t.predicate)
-            if m.group(1):
-                r, c = int(m.group(2)), int(m.group(3))
-                i = c * t.expected_rows + r
-                value = t.expected[i] if i < len(t.expected) else float("nan")
-                return f"{t.check}{m.group(1)}: expected " + \
-                    (f"{order} {value:.12g}" if order else f"{value:.12g}")
-            if order:
-                return f"{t.check}: expected {order} {show(t.expected)}" + \
-                    (f" (relative slack {t.tol:.3g})" if t.tol else "")
-            return f"{t.check}: expected {show(t.expected)} (tolerance {t.tol:.3g}" + \
-                (", relative)" if t.predicate == "rel" else ")")
-        message = re.sub(pattern, put, message, count=1)
-    return message
+        lines.append(describe(o))
+        if t.hint:
+            lines.append(f"  hint: {t.hint}")
+    return "\n".join(lines) if lines else message
 
 
 def verdict(trusted, observed):

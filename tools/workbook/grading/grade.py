@@ -173,7 +173,7 @@ def trusted_verdict(outcome, run, trusted):
         observed = None
         why = f"its record of what the checks observed was not written by the tests ({e})"
     outcome.observations = observations.with_trusted_expectations(observed or [], trusted)
-    outcome.message = observations.restore_expected(outcome.message, trusted, outcome.observations)
+    outcome.message = observations.graded_message(outcome.message, trusted, outcome.observations)
     if not (outcome.passed or outcome.message.startswith(runner.PASSED_THEN_EXIT)):
         return outcome
     if observed is not None:
