@@ -364,13 +364,16 @@ def gen_wrap(ctx, rule):
                 yield n.start, n.end, t.replace("{}", simple(ctx, n))
 
 
-def gen_drop_factor(ctx, rule):
+def gen_drop_operand(ctx, rule):
+    """a op b -> a, and -> b too when op is the first of `ops` (+ or *, which commute): a
+    term or a factor too many."""
+    commutes, other = rule["ops"]
     for n in ctx.exprs():
         p = operator_parts(ctx, n)
-        if p and p[0] in ("*", "/") and len(p[3]) == 2:
+        if p and p[0] in (commutes, other) and len(p[3]) == 2:
             x, y = p[3]
             yield n.start, n.end, ctx.text(x)
-            if p[0] == "*":
+            if p[0] == commutes:
                 yield n.start, n.end, ctx.text(y)
 
 
@@ -542,16 +545,6 @@ def gen_add_transpose(ctx, rule):
                     yield x.start, x.end, f"{ctx.text(x)}.transpose()"
 
 
-def gen_drop_term(ctx, rule):
-    for n in ctx.exprs():
-        p = operator_parts(ctx, n)
-        if p and p[0] in ("+", "-") and len(p[3]) == 2:
-            x, y = p[3]
-            yield n.start, n.end, ctx.text(x)
-            if p[0] == "+":
-                yield n.start, n.end, ctx.text(y)
-
-
 def statement_range(ctx, s):
     end = s.end
     tok = ctx.src.token_at_or_after(end)
@@ -640,11 +633,11 @@ GENERATORS = {
     "swap_operator": gen_swap_operator, "swap_operands": gen_swap_operands,
     "swap_arguments": gen_swap_arguments, "literal": gen_literal,
     "integer_division": gen_integer_division, "integer_type": gen_integer_type,
-    "insert_factor": gen_insert_factor, "insert_variable_factor": gen_insert_variable_factor, "drop_factor": gen_drop_factor, "wrap": gen_wrap,
+    "insert_factor": gen_insert_factor, "insert_variable_factor": gen_insert_variable_factor,
+    "drop_operand": gen_drop_operand, "wrap": gen_wrap,
     "swap_variable": gen_swap_variable, "loop_bound": gen_loop_bound,
     "index_stride": gen_index_stride, "swap_method": gen_swap_method,
     "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
-    "drop_term": gen_drop_term, "swap_statements": gen_swap_statements,
-    "move_statement": gen_move_statement,
+    "swap_statements": gen_swap_statements, "move_statement": gen_move_statement,
     "drop_statement": gen_drop_statement, "drop_static": gen_drop_static,
 }
