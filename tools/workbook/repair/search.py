@@ -203,7 +203,7 @@ def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, stat
         if k == 0:
             t0 = time.monotonic()
             r = batch.run_tests(exe_path, 0, target.tests, timeout, fail_fast=False)
-            state["timeout"] = max(5.0, 10 * (time.monotonic() - t0))   # a candidate that loops
+            state["timeout"] = max(15.0, 10 * (time.monotonic() - t0))   # a candidate that loops
             return k, r
         passed, failed = batch.run_tests(exe_path, k, first, timeout, fail_fast=True)
         if not failed and rest:
