@@ -348,7 +348,7 @@ def gen_insert_variable_factor(ctx, rule):
                 continue
             t = simple(ctx, n)
             for x in scalars:
-                if x in ctx.text(n):
+                if x == ctx.text(n).strip():
                     continue
                 yield n.start, n.end, f"{t} * {x}"
                 yield n.start, n.end, f"{t} / {x}"

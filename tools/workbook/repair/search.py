@@ -43,7 +43,10 @@ class Repair:
         return sum(e.cost for e in self.edits)
 
     def rank(self):
-        return (self.size, self.cost, sum(e.end - e.start for e in self.edits), self.lines)
+        """Fewer edits, then likelier slips, then the smaller change of text (E.rows() before
+        (E.rows() - 1) + 1)."""
+        return (self.size, self.cost, sum(abs(len(e.text) - (e.end - e.start)) for e in self.edits),
+                sum(e.end - e.start for e in self.edits), self.lines)
 
 
 @dataclass
