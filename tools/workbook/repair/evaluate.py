@@ -5,8 +5,10 @@
   seen (the search reads no catalogue): a hit when its best repair makes every public test of
   the exercise pass by an edit on a line the mutant changed (diffed against the reference).
 - mutation_score: every edit the rules make to the reference is a generated mutant; killed
-  when a public test fails on it. Survivors are listed with whether a hidden test kills them
-  and whether random inputs tell them from the reference at all (equivalence by testing)."""
+  when a public test fails on it. A survivor that observes exactly the reference's numbers on
+  every check of the public tests is counted equivalent (differential testing on the tests'
+  own inputs, not on random ones); the score is killed / (generated - equivalent), and the
+  other survivors, the tests' gaps, are listed with whether a hidden test kills them."""
 import difflib
 import re
 import statistics
@@ -76,6 +78,27 @@ def describe(src, repair):
                      f"{e.text!r}" for e in repair.edits)
 
 
+def same_observations(exe_path, variant, tests):
+    """Does copy `variant` observe exactly what copy 0 (the reference) observes on every check
+    of these tests? Then no input the tests use tells the two apart: equivalent, by
+    differential testing on the tests' own inputs (which cover the exercise's input classes)."""
+    import os
+    for t in tests:
+        runs = []
+        for k in (0, variant):
+            env = dict(os.environ, WB_REPAIR_VARIANT=str(k))
+            o = runner.run_one(exe_path, t, observe=True, env=env)
+            runs.append({x.key: x.got for x in o.observations or []})
+        if runs[0].keys() != runs[1].keys():
+            return False
+        for key, got in runs[0].items():
+            other = runs[1][key]
+            if len(got) != len(other) or any(
+                    not (a == b or abs(a - b) <= 1e-13 * max(abs(a), abs(b))) for a, b in zip(got, other)):
+                return False
+    return True
+
+
 def mutation_score(chapter, build_dir, exercises, extra_rules=None):
     """{exercise: {"generated", "killed", "score", "survivors": [...]}} for the reference."""
     out = {}
@@ -90,6 +113,7 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
         generated = edits.generate(src, edits.rules((extra_rules or {}).get(e.name, [])))
         start = time.monotonic()
         killed, survivors, broken = 0, [], 0
+        runner_tests = [t for t in runner.manifest(Path(build_dir) / program) if t.name in tests]
         chunk_list = list(search.chunks([(g,) for g in generated], search.CHUNK))
         for chunk, built in search.prebuilt(builder, src, chunk_list, float("inf")):
             if built is None:
@@ -107,12 +131,18 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
                 g = chunk[k - 1][0]
                 survivors.append({"line": src.line_of(g.start), "rule": g.rule,
                                   "edit": f"{src.text[g.start:g.end]!r} -> {g.text!r}",
-                                  "killed_by_hidden": bool(hfailed)})
+                                  "killed_by_hidden": bool(hfailed),
+                                  "equivalent": same_observations(exe_path, k, runner_tests)})
         compiled = len(generated) - broken
-        out[e.name] = {"generated": compiled, "killed": killed,
-                       "score": killed / compiled if compiled else 1.0,
+        equivalent = sum(s["equivalent"] for s in survivors)
+        live = compiled - equivalent
+        out[e.name] = {"generated": compiled, "killed": killed, "equivalent": equivalent,
+                       "score": killed / live if live else 1.0,
                        "survivors": survivors, "seconds": round(time.monotonic() - start, 1)}
-        say(f"    {e.name:<28} {killed}/{compiled} generated mutants killed by the public tests "
-            f"({out[e.name]['score']:.0%}), {len(survivors)} survive "
-            f"({sum(s['killed_by_hidden'] for s in survivors)} of them killed by a hidden test)")
+        gaps = [s for s in survivors if not s["equivalent"]]
+        say(f"    {e.name:<28} {killed}/{live} non-equivalent generated mutants killed by the "
+            f"public tests ({out[e.name]['score']:.0%}); {equivalent} equivalent; "
+            f"{len(gaps)} survive ({sum(s['killed_by_hidden'] for s in gaps)} killed by a hidden test)")
+        for g in gaps:
+            say(f"        survives: line {g['line']} {g['rule']}: {g['edit']}")
     return out
