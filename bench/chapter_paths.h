@@ -17,7 +17,8 @@ namespace wb::bench {
 /// coordinates get no force; started at rest, they never move).
 inline Dynamics chapter_mesh_dynamics(const Mesh& mesh, const Eigen::VectorXi& pinned,
                                       const Eigen::Vector3d& g) {
-  return mesh_dynamics(Scene(mesh, pinned, g, 1.0));  // Dynamics has no dt: the run's own
+  // Dynamics has no dt (the run's own); K is the exact Jacobian df/dq, backward Euler's
+  return mesh_dynamics(Scene(mesh, pinned, g, 1.0, 0.0, Hessian::exact));
 }
 
 }  // namespace wb::bench

@@ -95,7 +95,9 @@ Runner chapter_runner(const Dynamics& d, Step step, const std::string& name, con
 // M and P made once, f and K assembled every step (the course code).
 Runner chapter7_runner(const Mesh& mesh, const Eigen::VectorXi& pinned, const Eigen::Vector3d& g,
                        const Eigen::VectorXd& y0, double T, long N) {
-  const auto sim = std::make_shared<Simulation>(Scene(mesh, pinned, g, T / static_cast<double>(N)));
+  // the exact spring Hessian (the equations' Jacobian), not the scene's default, on every path
+  const auto sim = std::make_shared<Simulation>(
+      Scene(mesh, pinned, g, T / static_cast<double>(N), 0.0, Hessian::exact));
   return [=](Eigen::VectorXd& y) {
     const Eigen::Index n = y0.size() / 2;
     MeshState s{y0.head(n), y0.tail(n)};
@@ -114,6 +116,7 @@ Runner sim_runner(const sim::Setup& scene, wb::Integrator integrator, const Eige
                   double T, long N) {
   sim::Setup d = scene;
   d.integrator = integrator;
+  d.hessian = sim::Hessian::exact;  // as chapter7_runner's
   d.dt = T / static_cast<double>(N);
   const auto S = std::make_shared<sim::Simulator>(d);
   return [=](Eigen::VectorXd& y) {

@@ -33,7 +33,7 @@ struct SceneFile {
   Eigen::Vector3d g{0, 0, -9.81};
   double damping = 0;        ///< alpha >= 0
   std::string integrator;    ///< a name of the schema's "integrator" enum
-  Hessian hessian = Hessian::exact;
+  Hessian hessian = Hessian::projected;  ///< wb::Scene's default
   std::string solver = "automatic";
   double tolerance = 1e-6;   ///< the adaptive pairs' error per step
   double dt = 0, duration = 0, fps = 30;

@@ -33,7 +33,8 @@ std::string StepMatrixPivots::describe(const std::string& system) const {
   out << ". The linearly-implicit step on it would gain energy or have no unique solution. Cures: a smaller dt (the system is "
          "M - dt^2 K: compressed springs make K indefinite, and dt^2 scales that part), or the "
          "projected spring Hessian, 1 - l0/l clamped at 0 (chapter 5's "
-         "projected_spring_hessian, Scene::hessian = wb::Hessian::projected), which keeps it "
+         "projected_spring_hessian, Scene::hessian = wb::Hessian::projected, a Scene's default), "
+         "which keeps it "
          "positive definite for any dt";
   return out.str();
 }

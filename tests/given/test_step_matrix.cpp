@@ -83,7 +83,8 @@ TEST(Simulation, RefusesNegativeDamping) {
 }
 
 TEST(Simulation, ReportsAnIndefiniteStepWithItsStepPivotAndCures) {
-  wb::Simulation sim(wb::Scene(wb::chain(2, 1.0, 100.0, 0.1), Eigen::VectorXi(0), g, 0.1));
+  wb::Simulation sim(wb::Scene(wb::chain(2, 1.0, 100.0, 0.1), Eigen::VectorXi(0), g, 0.1, 0.0,
+                               wb::Hessian::exact));
   try {
     sim.step(compressed(sim.scene()));
     FAIL() << "a compressed stiff spring at dt = 0.1 must make M - dt^2 K indefinite";

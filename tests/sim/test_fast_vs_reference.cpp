@@ -50,6 +50,7 @@ wb::MeshState chapter7_steps(const wb::Mesh& mesh, const Eigen::VectorXi& pins, 
 sim::Simulator make(const wb::Mesh& mesh, const Eigen::VectorXi& pins, double dt, wb::Integrator I,
                     sim::Solver solver = sim::Solver::ldlt) {
   sim::Setup d(mesh, pins, g, dt, I);
+  d.hessian = sim::Hessian::exact;  // chapter 6's assemble_stiffness is the oracle
   d.solver = solver;
   d.cg_tolerance = 1e-13;
   return sim::Simulator(d);
@@ -145,6 +146,7 @@ TEST(FastPath, EverySolverAndSkipGivesTheSameStates) {
       for (P pre : {P::block_jacobi, P::jacobi, P::multigrid}) {
         if (solver == sim::Solver::ldlt && pre != P::block_jacobi) continue;
         sim::Setup d(cloth, pins, g, 1.0 / 60, wb::Integrator::linearly_implicit);
+        d.hessian = sim::Hessian::exact;  // as make()'s
         d.solver = solver;
         d.preconditioner = pre;
         d.cg_tolerance = 1e-13;
@@ -231,6 +233,7 @@ TEST(FastPath, ImplicitDampingMatchesADenseSolve) {
     q += dt * v;
   }
   sim::Setup d(chain, pins, g, dt, wb::Integrator::linearly_implicit);
+  d.hessian = sim::Hessian::exact;  // the oracle's K is chapter 6's assemble_stiffness
   d.damping = alpha;
   sim::Simulator s(d);
   s.run(50);
@@ -485,6 +488,7 @@ TEST(FastPath, EverySolverRefusesAnIndefiniteMatrixBeforeTheStep) {
   VectorXd q = wb::flatten(cloth.X);
   for (Eigen::Index i = 0; i < q.size(); ++i) q[i] *= 0.97;  // every spring 3% short
   sim::Setup d(cloth, Eigen::VectorXi(0), g, 1.0 / 30, wb::Integrator::linearly_implicit);
+  d.hessian = sim::Hessian::exact;  // not the scene's default
   d.solver = sim::Solver::cg;
   sim::Simulator cg(d);
   cg.set_state(q, VectorXd::Zero(q.size()));

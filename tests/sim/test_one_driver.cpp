@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace {
@@ -60,4 +61,25 @@ TEST(OneDriver, CountsStepsAndBoundsDtAlikeWhicheverKernelsRun) {
   fast.run(7);
   EXPECT_EQ(a.steps_taken(), 7);
   EXPECT_EQ(b.steps_taken(), 7);
+}
+
+TEST(OneDriver, TheArticlesSceneRunsWithTheScenesDefaultsOnBothKernelSets) {
+  // chapter 7's cloth as the article builds it (tests/sim/test_textbook_stress.cpp runs it 300
+  // steps on the chapters' functions): wb::Scene's defaults, the projected Hessian among them
+  const wb::Scene scene(wb::grid_cloth(15, 15, 1.0, 1.0, {800, 200, 40}, 0.3), wb::top_corners(15, 15),
+                        Eigen::Vector3d(0, 0, -9.81), 1.0 / 30);
+  ASSERT_EQ(scene.hessian, wb::Hessian::projected) << "wb::Scene's default spring Hessian";
+  wb::sim::Simulator fast(scene);
+  double E_previous = fast.energy().total(), largest_rise = -1e300;
+  for (int n = 1; n <= 300; ++n) {
+    ASSERT_NO_THROW(fast.step()) << "step " << n;
+    largest_rise = std::max(largest_rise, fast.energy().total() - E_previous);
+    E_previous = fast.energy().total();
+  }
+  EXPECT_LE(largest_rise, 0.0) << "expected no step to gain energy, the largest rise was " << largest_rise << " J";
+  wb::Simulation textbook(scene);
+  wb::MeshState s = wb::rest_state(scene);
+  wb::sim::Simulator again(scene);
+  for (int n = 0; n < 20; ++n) s = textbook.step(s), again.step();
+  EXPECT_LT(max_difference(s.q, again.q()), 1e-10) << "the two kernel sets after 20 steps";
 }

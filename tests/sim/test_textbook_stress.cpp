@@ -3,7 +3,8 @@
 // rest). With the projected spring Hessian (1 - l0/l clamped at 0) the cloth never ends above
 // its starting energy; with the exact one, compressed springs make P (M - dt^2 K) P^T
 // indefinite and the driver stops with wb::IndefiniteStep, naming the step, the smallest pivot
-// and the cures, before the energy runs away. Plain TESTs (not graded), label "stress".
+// and the cures, before the energy runs away. And the article's own scene, run with wb::Scene's
+// defaults, never gains energy. Plain TESTs (not graded), label "stress".
 #include "simulate.h"
 
 #include <Eigen/Dense>
@@ -104,4 +105,32 @@ TEST(ExactHessianCloth, TheDriverStopsAtTheFirstIndefiniteStepBeforeTheEnergyRun
   }
   FAIL() << "300 steps with the exact Hessian and no IndefiniteStep; the energy rose by up to "
          << worst << " J";
+}
+
+// The article's own chapter 7 scene (plots/07_pins.cpp's hanging cloth): 15 x 15 vertices, 1 m,
+// 0.3 kg in all, k = 800 / 200 / 40 (structural / shear / bend), dt = 1/30, pinned at the two
+// top corners, from rest, built with wb::Scene's defaults and nothing else (so the projected
+// spring Hessian, the default: with the exact one the step matrix has one pivot of -1e-5 before
+// step 6 and the driver refuses it). A student following the article runs it as written: 300
+// steps, no exception, and the total energy never rises from one step to the next.
+TEST(ArticleCloth, RunsThreeHundredStepsWithTheScenesDefaultsAndNeverGainsEnergy) {
+  const wb::Scene scene(wb::grid_cloth(15, 15, 1.0, 1.0, {800.0, 200.0, 40.0}, 0.3),
+                        wb::top_corners(15, 15), g, 1.0 / 30);
+  wb::Simulation sim(scene);
+  wb::MeshState s = wb::rest_state(scene);
+  double E_previous = wb::mesh_energy(scene, s).total();
+  const double E0 = E_previous;
+  double largest_rise = -1e300;
+  for (int n = 1; n <= 300; ++n) {
+    ASSERT_NO_THROW(s = sim.step(s)) << "step " << n << " of the article's scene";
+    const double E = wb::mesh_energy(scene, s).total();
+    largest_rise = std::max(largest_rise, E - E_previous);
+    E_previous = E;
+  }
+  RecordProperty("largest_rise_in_one_step", std::to_string(largest_rise));
+  RecordProperty("end_energy_minus_start", std::to_string(E_previous - E0));
+  EXPECT_LE(largest_rise, 0.0) << "the article's scene gained " << largest_rise
+                               << " J in one step (expected no rise in any of the 300)";
+  EXPECT_LT(E_previous, E0) << "expected the cloth to end below its starting energy " << E0
+                            << " J (it fell and swung), got " << E_previous << " J";
 }

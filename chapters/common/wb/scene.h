@@ -18,7 +18,10 @@ namespace wb {
 /// none is repeated, and at least one vertex is left free.
 void validate_pins(long n, const Eigen::VectorXi& pinned);
 
-/// Which spring Hessian goes into K (chapter 5, eq. 5.6 and 5.10).
+/// Which spring Hessian goes into K (chapter 5, eq. 5.6 and 5.10). A Scene's default is the
+/// projected one: with the exact one, a compressed spring can make the step's matrix
+/// indefinite, and the driver then refuses the step (wb::IndefiniteStep) however small the
+/// negative pivot (the article's 15 x 15 cloth at dt = 1/30 meets -1e-5 before step 6).
 enum class Hessian {
   exact,      ///< as chapter 5: indefinite when a spring is compressed (l < l0)
   projected,  ///< 1 - l0/l clamped at 0: -K positive semi-definite, M - dt^2 K positive definite
@@ -37,11 +40,11 @@ struct Scene {
   Eigen::Vector3d g;         ///< gravitational acceleration, e.g. (0, 0, -9.81); finite
   double dt;                 ///< time step, > 0
   double damping = 0;        ///< alpha >= 0 of the mass-proportional damping f_d = -alpha M v
-  Hessian hessian = Hessian::exact;  ///< the spring Hessian of the implicit step's K
+  Hessian hessian = Hessian::projected;  ///< the spring Hessian of the implicit step's K
   Integrator integrator = Integrator::linearly_implicit;  ///< how a step is taken
 
   Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
-        double damping_ = 0, Hessian hessian_ = Hessian::exact);
+        double damping_ = 0, Hessian hessian_ = Hessian::projected);
   /// The same scene, undamped, stepped by `integrator_`.
   Scene(Mesh mesh_, Eigen::VectorXi pinned_, const Eigen::Vector3d& g_, double dt_,
         Integrator integrator_);
