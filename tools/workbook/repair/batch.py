@@ -91,10 +91,10 @@ def batch_source(src, candidates):
     k-th candidate (a list of edits), then the dispatchers."""
     parts = [PRELUDE]
     for k, edit_set in enumerate([[]] + list(candidates)):
-        parts.append(f'# 1 "{MARK}{k}"\n')
+        parts.append(f'#line 1 "{MARK}{k}"\n')
         parts.append(copy_text(src, k, edit_set))
         parts.append("\n")
-    parts.append('# 1 "wb_dispatch"\n')
+    parts.append('#line 1 "wb_dispatch"\n')
     for f in src.functions:
         if f.header_declared:
             parts.append(dispatcher(src, f, len(candidates) + 1))
@@ -174,18 +174,19 @@ def link_command(build_dir, program):
 
 
 def failing_copies(stderr):
-    """The copies a compiler's messages blame (their line marker), and whether something
-    else failed too."""
+    """The copies a compiler's messages blame, and whether something else failed too. An
+    error inside a template names the copy in its "required from here" line, not in the
+    error line itself, so a copy is blamed by either."""
     bad, other = set(), False
     for line in stderr.splitlines():
-        if "error" not in line:
+        if "error" not in line and "required from here" not in line:
             continue
         m = re.search(rf"\b{MARK}(\d+):\d+", line)
         if m:
             bad.add(int(m.group(1)))
-        elif re.search(r"error:", line) and not re.search(rf"{MARK}\d+", line):
+        elif "error:" in line:
             other = True
-    return bad, other
+    return bad, other and not bad
 
 
 def run_tests(exe_path, variant, tests, timeout, fail_fast=True):

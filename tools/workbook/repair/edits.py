@@ -178,7 +178,9 @@ def term_positions(ctx):
         elif n.kind == "VAR_DECL" and n.children:
             init = [c for c in n.children if c.kind.endswith("_EXPR") or c.kind.endswith("OPERATOR")
                     or c.kind.endswith("_LITERAL")]
-            if init:
+            eq = [t for t in ctx.src.tokens_in(n.start, init[-1].start if init else n.start)
+                  if t[2] == "="]
+            if init and eq:   # `T x = e;`, not `T x(n, n)`, whose "initializer" is the declarator
                 add(init[-1])
     return [n for n in out if is_floatish(n)]
 
@@ -222,11 +224,17 @@ def gen_negate_condition(ctx, rule):
             yield c.start, c.end, f"!({ctx.text(c)})"
 
 
+def is_scalar(n):
+    return n.type in ("double", "float", "int", "long", "long long") or is_integer(n)
+
+
 def gen_swap_operator(ctx, rule):
     a, b = rule["ops"]
     for n in ctx.exprs():
         p = operator_parts(ctx, n)
         if p and len(p[3]) == 2 and p[0] in (a, b):
+            if "/" in (a, b) and not is_scalar(inner(p[3][1])):
+                continue   # a matrix does not divide: that edit cannot compile
             yield p[1], p[2], b if p[0] == a else a, (n.start, n.end)
 
 
@@ -271,8 +279,17 @@ def gen_swap_arguments(ctx, rule):
                     yield x.start, y.end, ty + between + tx
 
 
+def in_template_arguments(ctx, n):
+    """True for a literal between < and > (segment<3>: changing it changes a type)."""
+    before = [t for t in ctx.src.tokens if t[1] <= n.start][-1:]
+    after = [t for t in ctx.src.tokens if t[0] >= n.end][:1]
+    return bool(before and after and before[0][2] == "<" and after[0][2] in (">", ","))
+
+
 def gen_literal(ctx, rule):
     for n in ctx.nodes:
+        if n.kind == "INTEGER_LITERAL" and in_template_arguments(ctx, n):
+            continue
         if n.kind == "INTEGER_LITERAL":
             t = ctx.text(n)
             try:
@@ -372,8 +389,10 @@ def gen_drop_operand(ctx, rule):
         p = operator_parts(ctx, n)
         if p and p[0] in (commutes, other) and len(p[3]) == 2:
             x, y = p[3]
-            yield n.start, n.end, ctx.text(x)
-            if p[0] == commutes:
+            whole = is_scalar(inner(n))
+            if is_scalar(inner(x)) == whole:   # a scalar left where a vector was cannot compile
+                yield n.start, n.end, ctx.text(x)
+            if p[0] == commutes and is_scalar(inner(y)) == whole:
                 yield n.start, n.end, ctx.text(y)
 
 
