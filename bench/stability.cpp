@@ -175,8 +175,8 @@ int main(int argc, char** argv) {
                          gravity, 1.0 / 30, wb::Integrator::linearly_implicit);
         d.hessian = variant == 0 ? sim::Hessian::exact : sim::Hessian::projected;
         d.max_newton_iterations = variant == 2 ? 20 : 1;
-        d.energy_growth = 1e300;  // measure, do not stop
         sim::Simulator s(d);
+        s.set_divergence({1e300});  // measure, do not stop
         const double E0 = s.energy().total();
         double worst = -1e300;
         bool finite = true;

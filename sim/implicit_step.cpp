@@ -208,8 +208,10 @@ bool FastKernels::solve_cg(Eigen::VectorXd& q, Eigen::VectorXd& v) {
   }
   s.residual = cg.relative_residual();
   phase(times_.solve);
-  if (it < 0 && !std::isfinite(s.residual))  // f or v no longer finite: the state diverged
-    throw Diverged(name(setup_.integrator), steps_ + 1, dt, std::numeric_limits<double>::infinity());
+  if (it < 0 && !std::isfinite(s.residual)) {  // f or v no longer finite: so is the step's
+    v.setConstant(std::numeric_limits<double>::quiet_NaN());  // answer, and the driver's
+    return true;                                               // divergence rule says so
+  }
   if (it < 0) {
     // M - dt^2 K is not positive definite (with the exact Hessian, a compressed spring makes
     // it so) or CG did not converge: the automatic choice falls back to LDL^T for good, and

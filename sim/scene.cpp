@@ -52,7 +52,6 @@ namespace {
 void validate(const Setup& s) {
   validate_scene(s);
   require_positive("CG tolerance", s.cg_tolerance);
-  require_positive("energy growth bound", s.energy_growth);
 }
 
 }  // namespace

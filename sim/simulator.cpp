@@ -157,7 +157,7 @@ void Simulator::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   v_ = v;
   zero_pinned_velocities(v_);
   set_linearisation(q_);
-  set_kinetic_limit(scene().energy_growth * std::max(std::abs(energy().total()), 1.0));
+  set_start(q_, v_);
 }
 
 MeshEnergy Simulator::energy() const { return StepDriver::energy(q_, v_); }

@@ -28,8 +28,16 @@ Dynamics::Dynamics(VectorXd m_, Force f_, Stiffness K_, Potential V_)
     };
 }
 
+namespace {
+
+double kinetic_energy(const Dynamics& d, const State& y) {
+  return 0.5 * (d.m.array() * y.v.array().square()).sum();
+}
+
+}  // namespace
+
 double Dynamics::energy(const State& y) const {
-  const double T = 0.5 * (m.array() * y.v.array().square()).sum();
+  const double T = kinetic_energy(*this, y);
   return V ? T + V(y.q) : T;
 }
 
@@ -67,13 +75,14 @@ State integrate(const Method& method, const Dynamics& d, const State& y0, double
   require_finite("initial velocities v", y0.v);
   require_positive("energy growth bound", options.energy_growth);
 
-  const double energy_limit = options.energy_growth * std::max(std::abs(d.energy(y0)), 1.0);
+  const double T_max = DivergenceRule{options.energy_growth}.kinetic_limit(d.energy(y0));
   Workspace w(d.size(), method.stages);
   State y = y0;
   if (options.observe) options.observe(0, 0.0, y);
   for (long n = 1; n <= steps; ++n) {
     method.step(d, dt, y, w);
-    if (!y.q.allFinite() || !y.v.allFinite() || !(std::abs(d.energy(y)) <= energy_limit))
+    const bool finite = y.q.allFinite() && y.v.allFinite();
+    if (DivergenceRule::diverged(finite, kinetic_energy(d, y), T_max))
       throw Diverged(method.name, n, dt, options.stable_dt_bound);
     if (options.observe) options.observe(n, static_cast<double>(n) * dt, y);
   }

@@ -105,8 +105,10 @@ struct IntegrateOptions {
   /// symplectic Euler on a spring of frequency w): Diverged reports it. Leave it infinite for
   /// a method that is stable at every step.
   double stable_dt_bound = std::numeric_limits<double>::infinity();
-  /// The run has diverged when its energy exceeds energy_growth * max(|E(y0)|, 1).
-  double energy_growth = 1e12;
+  /// The divergence rule's growth (wb/core.h, DivergenceRule, as wb::StepDriver's): the run
+  /// has diverged after a step whose kinetic energy 1/2 v^T M v exceeds
+  /// energy_growth * max(|E(y0)|, 1), E = Dynamics::energy.
+  double energy_growth = DivergenceRule::kDefaultGrowth;
   /// Called with (step, t, y) for the initial state (step 0, t = 0) and after every step.
   std::function<void(long step, double t, const State& y)> observe;
 };
@@ -115,8 +117,9 @@ struct IntegrateOptions {
 /// final state. One Workspace serves the whole run; the loop itself allocates nothing.
 /// Throws std::invalid_argument (naming the argument) when dt is not finite and > 0, steps < 0,
 /// y0 does not have d.size() finite entries in q and in v, or the method has no step;
-/// throws wb::Diverged(method.name, step, dt, options.stable_dt_bound) as soon as the state
-/// becomes non-finite or the energy (Dynamics::energy) explodes past the bound above.
+/// throws wb::Diverged(method.name, step, dt, options.stable_dt_bound) as soon as the
+/// divergence rule (wb/core.h) says so: a state no longer finite, or a kinetic energy past the
+/// bound above.
 State integrate(const Method& method, const Dynamics& d, const State& y0, double dt, long steps,
                 const IntegrateOptions& options = {});
 

@@ -1,5 +1,6 @@
 #include "wb/core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -60,6 +61,11 @@ Diverged::Diverged(const std::string& message, long step)
     : std::runtime_error(message),
       step_(step),
       stable_dt_bound_(std::numeric_limits<double>::infinity()) {}
+
+double DivergenceRule::kinetic_limit(double E_0) const {
+  require_positive("divergence rule's energy growth", growth);
+  return growth * std::max(std::abs(E_0), 1.0);
+}
 
 void require_finite(const char* name, double value) {
   if (!std::isfinite(value)) invalid(name, "must be a finite number", number(value));

@@ -35,6 +35,22 @@ void StepDriver::zero_pinned_velocities(VectorXd& v) const {
   for (Eigen::Index i = 0; i < pinned.size(); ++i) v.segment<3>(3 * pinned[i]).setZero();
 }
 
+void StepDriver::set_divergence(const DivergenceRule& rule) {
+  T_max_ = rule.kinetic_limit(E_0_.value_or(0.0));  // checks the rule before taking it
+  divergence_ = rule;
+  if (!E_0_) T_max_ = std::numeric_limits<double>::infinity();
+}
+
+void StepDriver::set_start(const VectorXd& q, const VectorXd& v) {
+  validate_state(q, v);
+  try {
+    E_0_ = kernels_->energy(q, v).total();
+  } catch (const NotImplemented&) {
+    E_0_ = kinetic_energy(v);
+  }
+  T_max_ = divergence_.kinetic_limit(*E_0_);
+}
+
 void StepDriver::set_linearisation(const VectorXd& q) {
   require_size("linearisation point q", q.size(), m3_.size());
   q_linearised_ = q;
@@ -48,6 +64,7 @@ void StepDriver::set_linearisation(const VectorXd& q) {
 void StepDriver::step(VectorXd& q, VectorXd& v) {
   require_size("state q", q.size(), m3_.size());
   require_size("state v", v.size(), m3_.size());
+  if (!E_0_) set_start(q, v);
   if (is_explicit(scene().integrator))
     kernels_->explicit_step(anchors_, q, v);
   else
@@ -73,13 +90,12 @@ void StepDriver::implicit_step(VectorXd& q, VectorXd& v) {
   throw std::logic_error("StepDriver: the kernels asked for the step again twice");
 }
 
-// Diverged: the state is no longer finite, or the kinetic energy passed the limit. Two
-// vectorised reductions (T, and the sum of q: not finite when any q_i is not), so that a small
-// system's step pays little for the test.
+// The divergence rule (wb/core.h). Two vectorised reductions (T, and the sum of q: not finite
+// when any q_i is not), so that a small system's step pays little for the test.
 void StepDriver::check_state(const VectorXd& q, const VectorXd& v) {
   const bool sized = q.size() == m3_.size() && v.size() == m3_.size();
-  const double T = sized ? 0.5 * m3_.dot(v.cwiseAbs2()) : 0.0;
-  if (!sized || !(T <= kinetic_limit_) || !std::isfinite(q.sum()))
+  const double T = sized ? kinetic_energy(v) : 0.0;
+  if (DivergenceRule::diverged(sized && std::isfinite(q.sum()), T, T_max_))
     throw Diverged(name(scene().integrator), steps_, scene().dt, stable_dt_bound());
 }
 

@@ -26,6 +26,7 @@ void ClothKernels::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v)
   driver_.validate_state(q, v);
   q_ = q, v_ = v;
   driver_.zero_pinned_velocities(v_);
+  driver_.set_start(q_, v_);  // the divergence rule's kinetic limit, from this state's energy
 }
 
 std::string ClothKernels::description() const {

@@ -28,12 +28,13 @@ class ClothKernels {
   /// The driver on `kernels` (built for the scene), at the scene's rest state.
   ClothKernels(Kernels kind, std::unique_ptr<wb::StepKernels> kernels);
 
-  /// One linearly-implicit step of the scene's dt. Throws wb::Diverged (a state no longer
-  /// finite), wb::NotImplemented (a student's exercise still to write), std::exception.
+  /// One linearly-implicit step of the scene's dt. Throws wb::Diverged (the driver's rule: a
+  /// state no longer finite, or a kinetic energy 1e12 times the start's energy, at least 1 J),
+  /// wb::NotImplemented (a student's exercise still to write), std::exception.
   void step() { driver_.step(q_, v_); }
   const Eigen::VectorXd& q() const { return q_; }  ///< 3n positions (x0, y0, z0, x1, ...)
   const Eigen::VectorXd& v() const { return v_; }  ///< 3n velocities
-  /// A new state (3n each, finite); the pinned velocities are set to 0.
+  /// A new state (3n each, finite), the run's new start; the pinned velocities are set to 0.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   /// The anchors of the next steps (the mouse), replacing the previous ones.
   void set_anchors(const std::vector<wb::Anchor>& anchors) { driver_.set_anchors(anchors); }

@@ -172,13 +172,35 @@ TEST(StepDriver, SaysAtWhichStepAStateStoppedBeingFiniteAndTheStableBound) {
 
 TEST(StepDriver, CountsAKineticEnergyAboveTheLimitAsDiverged) {
   Script script;
-  script.v_after = 10;  // T = 1/2 (2 m) 3 * 100 = 300
+  script.v_after = 10;  // T = 1/2 (2 m) 3 * 100 = 300, from a start at rest (E_0 = 0: T_max = growth)
   Driven run(two_masses(wb::Integrator::rk4), script);
-  run.driver.set_kinetic_limit(299);
+  run.driver.set_divergence({299});
   EXPECT_THROW(run.driver.step(run.q, run.v), wb::Diverged);
+  EXPECT_EQ(run.driver.kinetic_limit(), 299) << "growth * max(|E_0|, 1 J) with E_0 = 0";
   Driven fine(two_masses(wb::Integrator::rk4), script);
-  fine.driver.set_kinetic_limit(301);
+  fine.driver.set_divergence({301});
   EXPECT_NO_THROW(fine.driver.step(fine.q, fine.v));
+  EXPECT_THROW(fine.driver.set_divergence({0}), std::invalid_argument);
+}
+
+TEST(StepDriver, HasADefaultDivergenceRuleMeasuredFromTheStart) {
+  Script script;
+  script.v_after = 1e7;  // T = 1/2 (2 m) 3 * 1e14 = 3e14 J, above 1e12 * max(|E_0|, 1 J)
+  Driven run(two_masses(wb::Integrator::linearly_implicit), script);
+  EXPECT_EQ(run.driver.kinetic_limit(), std::numeric_limits<double>::infinity()) << "before the start";
+  try {
+    run.driver.step(run.q, run.v);
+    FAIL() << "expected wb::Diverged from the default rule";
+  } catch (const wb::Diverged& e) {
+    EXPECT_EQ(e.step(), 1);
+    EXPECT_NE(std::string(e.what()).find("linearly-implicit Euler diverged at step 1"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(run.driver.kinetic_limit(), wb::DivergenceRule::kDefaultGrowth) << "E_0 = 0 at rest";
+  Driven moving(two_masses(wb::Integrator::linearly_implicit), script);
+  moving.v.setConstant(2e6);  // E_0 = T_0 = 1/2 * 6 * 4e12 = 1.2e13 J: 3e14 < 1e12 * 1.2e13
+  moving.driver.set_start(moving.q, moving.v);
+  EXPECT_NO_THROW(moving.driver.step(moving.q, moving.v));
+  EXPECT_DOUBLE_EQ(moving.driver.kinetic_limit(), 1e12 * 1.2e13);
 }
 
 TEST(StepDriver, RefusesAStateOfTheWrongSize) {

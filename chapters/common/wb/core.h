@@ -49,6 +49,21 @@ class Diverged : public std::runtime_error {
   double stable_dt_bound_;
 };
 
+/// The workbook's one divergence rule, wb::StepDriver's (every kernel set) and wb::integrate's:
+/// a run has diverged after a step whose state is not finite, or whose kinetic energy
+/// T = 1/2 v^T M v passes T_max = growth * max(|E_0|, 1 J), E_0 the total energy of the state
+/// the run started from.
+struct DivergenceRule {
+  static constexpr double kDefaultGrowth = 1e12;
+  double growth = kDefaultGrowth;  ///< > 0 and finite (checked by kinetic_limit)
+
+  /// T_max of a run that started with total energy E_0. Throws std::invalid_argument unless
+  /// growth is > 0 and finite.
+  double kinetic_limit(double E_0) const;
+  /// Whether a step that left a state (finite or not) with kinetic energy T has diverged.
+  static bool diverged(bool finite, double T, double T_max) { return !finite || !(T <= T_max); }
+};
+
 // Argument checks. Each throws std::invalid_argument with a message naming the argument,
 // the value received and what was expected, e.g. "mass m must be > 0 (got -1)".
 void require_positive(const char* name, double value);

@@ -79,9 +79,10 @@ class StepDriver {
   ///   std::invalid_argument  for a state of the wrong size;
   ///   wb::IndefiniteStep     before the step, (q, v) unchanged, when the implicit step's matrix
   ///                          is not positive definite (its LDL^T factorisation says so);
-  ///   wb::Diverged           after it, when the new state is not finite (or of the wrong size)
-  ///                          or its kinetic energy passes the limit (set_kinetic_limit), with
-  ///                          the step and stable_dt_bound().
+  ///   wb::Diverged           after it, by the divergence rule (wb/core.h: DivergenceRule): the
+  ///                          new state not finite (or of the wrong size), or its kinetic
+  ///                          energy above kinetic_limit(); with the step and stable_dt_bound().
+  /// The first step measures the kinetic limit from (q, v) unless set_start was called.
   void step(VectorXd& q, VectorXd& v);
 
   /// The anchors (wb/scene.h) the next steps include, replacing the previous ones ({} removes
@@ -95,9 +96,15 @@ class StepDriver {
   /// Sets v's pinned coordinates to 0 (a pinned vertex never moves).
   void zero_pinned_velocities(VectorXd& v) const;
 
-  /// A step after which the kinetic energy 1/2 v^T M v exceeds T_max counts as diverged (by
-  /// default only a state that is no longer finite does).
-  void set_kinetic_limit(double T_max) { kinetic_limit_ = T_max; }
+  /// The divergence rule (its growth DivergenceRule::kDefaultGrowth until set). Throws
+  /// std::invalid_argument unless rule.growth is > 0 and finite.
+  void set_divergence(const DivergenceRule& rule);
+  /// The state the run starts from (validate_state): the kinetic limit is
+  /// rule.growth * max(|E_0|, 1 J) with E_0 its total energy (its kinetic energy while the
+  /// kernels' energy is not implemented, a student's chapter 5 unwritten).
+  void set_start(const VectorXd& q, const VectorXd& v);
+  /// T_max of the divergence rule; infinity before the start is known.
+  double kinetic_limit() const { return T_max_; }
 
   /// Where the stable step bound linearises the scene (the rest state until set).
   void set_linearisation(const VectorXd& q);
@@ -124,12 +131,15 @@ class StepDriver {
  private:
   void implicit_step(VectorXd& q, VectorXd& v);
   void check_state(const VectorXd& q, const VectorXd& v);
+  double kinetic_energy(const VectorXd& v) const { return 0.5 * m3_.dot(v.cwiseAbs2()); }
 
   std::unique_ptr<StepKernels> kernels_;
   VectorXd m3_;  ///< the mass of each coordinate, for the kinetic energy
   std::vector<Anchor> anchors_;
   long steps_ = 0;
-  double kinetic_limit_ = std::numeric_limits<double>::infinity();
+  DivergenceRule divergence_;
+  std::optional<double> E_0_;  ///< the start state's energy: set_start's, or the first step's
+  double T_max_ = std::numeric_limits<double>::infinity();  ///< divergence_.kinetic_limit(E_0)
   VectorXd q_linearised_;
   mutable double omega_ = -1;  ///< max_frequency(), once computed
 };

@@ -65,8 +65,8 @@ struct Skips {
 
 /// A scene (wb/scene.h: mesh, pins, gravity, damping, dt, integrator, Hessian: the one scene
 /// type of the workbook) and how the fast engine runs it: the solver and its settings, the
-/// skips, the energy safeguard, the divergence bound. The scene's fields are the Scene's; the
-/// engine adds only its own.
+/// skips, the energy safeguard. The scene's fields are the Scene's; the engine adds only its
+/// own (divergence is the driver's rule: StepDriver::set_divergence).
 struct Setup : Scene {
   Solver solver = Solver::ldlt;
   double cg_tolerance = 1e-8;  ///< relative residual |b - A x| <= tol |b|
@@ -83,7 +83,6 @@ struct Setup : Scene {
   /// linearisation stretches them when they rotate. 1 (the default) is chapter 6's step.
   int max_newton_iterations = 1;
   bool time_phases = false;    ///< accumulate PhaseTimes (costs two clock reads per phase)
-  double energy_growth = 1e12; ///< diverged when T > energy_growth * max(|E(start)|, 1)
 
   using Scene::Scene;
   /// A scene run with the engine's defaults.
@@ -119,8 +118,9 @@ class Simulator : public StepDriver {
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
 
-  /// One step. Throws wb::Diverged(method, step, dt, stable_dt_bound()) when the state is no
-  /// longer finite or the kinetic energy passes energy_growth * max(|E(start)|, 1), and
+  /// One step. Throws wb::Diverged(method, step, dt, stable_dt_bound()) by the driver's
+  /// divergence rule (the state no longer finite, or the kinetic energy above
+  /// kinetic_limit(), measured from the state set last), and
   /// wb::IndefiniteStep (before the step, the state unchanged) when the LDLT solver's step
   /// matrix is not positive definite (the exact Hessian on compressed springs).
   void step();
@@ -129,7 +129,7 @@ class Simulator : public StepDriver {
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& v() const { return v_; }
   /// Sets the state (3n each); the velocities of pinned vertices are set to 0. The stable step
-  /// bound linearises the scene there, and the divergence bound is set from its energy.
+  /// bound linearises the scene there, and the driver's kinetic limit is measured from it.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   MeshEnergy energy() const;
 
