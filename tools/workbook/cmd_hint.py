@@ -69,6 +69,20 @@ def say_diagnosis(r, exercise):
         say(f"your tests' numbers {line}")
 
 
+def say_numbers(r, exercise):
+    """What the numbers of the exercise's first failing test show (when no repair is found)."""
+    from . import runner
+    notes = diagnosis.chapter_feedback(r.chapter, r.outcomes)
+    failing = [o for o in r.of(exercise.name) if not o.passed]
+    if not failing:
+        return
+    o = failing[0]
+    first = runner.clean_message(o.message).split("\n\n")[0].splitlines()[:1]
+    say(f"what the numbers of {o.test.name} show:")
+    for line in first + (notes[o.test.name].lines if o.test.name in notes else []):
+        say("  " + line)
+
+
 def search_repair(ch, e, r, args):
     """Runs the repair search for an exercise that is written and fails; True when it found
     a repair (then the written hints wait for --no-search)."""
@@ -85,6 +99,8 @@ def search_repair(ch, e, r, args):
     command = f"./workbook hint {ch.number} {e.name}"
     for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", args.show, command):
         say(line)
+    if not result.found:
+        say_numbers(r, e)
     png, why = feedback.picture(ch, e, args.build_dir)
     if png:
         say(f"a picture of what your {e.name} does, beside the true solution: {png}")

@@ -32,11 +32,14 @@ def lines(result, display, show=False, command=""):
     if result.note and not result.repairs and "passes already" in result.note:
         return ["every public test of this exercise passes"]
     if not result.repairs:
-        out = [f"no change of one or two small edits makes every test pass ({result.tried} "
-               f"tried in {result.seconds:.0f} s{'; ' + result.note if result.note else ''})."]
-        out.append("The mistake is larger than one slip (a missing step, a wrong formula): "
-                   "compare your code with the chapter's equation, term by term.")
-        return out
+        if result.tried < result.candidates:
+            return [f"no change found in the time given ({result.tried} of {result.candidates} "
+                    f"tried in {result.seconds:.0f} s); {command or './workbook hint'} --budget "
+                    "180 searches longer."]
+        return [f"no change of one or two small edits makes every test pass (all {result.tried} "
+                f"tried in {result.seconds:.0f} s): the mistake is larger than a slip (a missing "
+                "step, a wrong formula). Compare your code with the chapter's equation, term by "
+                "term."]
     best = result.repairs[0]
     same_rank = [r for r in result.repairs[1:] if r.rank()[:2] == best.rank()[:2]
                  and r.lines != best.lines]
