@@ -46,6 +46,12 @@ WB_TEST(Stiffness, IsTheDerivativeOfTheForce, 2, "stiffness") {
                        wb::stiffness(s, -1.0), wb::stiffness(s, 2.0), 1e-12, 1e-6,
                        "Hooke's force is linear, so its derivative K is one constant: a K that "
                        "changes with q (sign and all) is the force -k q itself, not its slope"));
+  const wb::Spring1D other(3.0, 0.8);
+  wb::test::expect_answers_in_a_row(
+      "K(q = 2) = -k", "the spring m = 1.5, k = 4.5", Eigen::MatrixXd::Constant(1, 1, -4.5),
+      [&] { return wb::stiffness(s, 2.0); }, "the spring m = 3, k = 0.8",
+      Eigen::MatrixXd::Constant(1, 1, -0.8), [&] { return wb::stiffness(other, 2.0); }, 1e-12,
+      "K = df/dq = -k, the stiffness of the spring it is given");
   for (double q : {-1.0, 0.0, 2.0}) {
     const double dfdq = central_difference([&](double x) { return -k * x; }, q);
     EXPECT_TRUE(near_rel("K(q = " + wb::test::fmt(q) + ") = df/dq with k = 4.5", dfdq,

@@ -27,6 +27,12 @@ WB_TEST(PhaseMatrix, IsDiagonalWithTheMassOnTheVelocityRow, 2, "phase_matrix") {
   const double m = 2.5;
   EXPECT_TRUE(same_answer_twice("A for m = 2.5, k = 7, called twice", wb::phase_matrix({m, 7.0}),
                                 wb::phase_matrix({m, 7.0})));
+  wb::test::expect_answers_in_a_row(
+      "A", "m = 2.5, k = 7", Eigen::Vector2d(m, 1.0).asDiagonal().toDenseMatrix(),
+      [&] { return wb::phase_matrix({m, 7.0}); }, "m = 0.8, k = 7",
+      Eigen::Vector2d(0.8, 1.0).asDiagonal().toDenseMatrix(),
+      [] { return wb::phase_matrix({0.8, 7.0}); }, 1e-15,
+      "A = diag(m, 1) with the mass of the spring it is given");
   for (double k : {7.0, 0.3}) {
     Eigen::Matrix2d A;
     A << m, 0.0, 0.0, 1.0;

@@ -52,6 +52,16 @@ WB_TEST(MassMatrix, IsBlockDiagonalWithMassTimesIdentityPerVertex, 2, "mass_matr
   EXPECT_TRUE(same_answer_twice("M for m = (0.2, 1.5, 0.35, 3), called twice",
                                 Eigen::MatrixXd(wb::mass_matrix(m)),
                                 Eigen::MatrixXd(wb::mass_matrix(m))));
+  const Eigen::Vector4d other(1.1, 0.05, 2.4, 0.6);
+  const auto lumped = [](const Eigen::VectorXd& masses) {  // diag(m_i I), written here
+    Eigen::VectorXd d(3 * masses.size());
+    for (Eigen::Index i = 0; i < masses.size(); ++i) d.segment<3>(3 * i).setConstant(masses[i]);
+    return Eigen::MatrixXd(d.asDiagonal());
+  };
+  wb::test::expect_answers_in_a_row(
+      "M", "m = (0.2, 1.5, 0.35, 3)", lumped(m), [&] { return wb::mass_matrix(m); },
+      "m = (1.1, 0.05, 2.4, 0.6)", lumped(other), [&] { return wb::mass_matrix(other); }, 1e-15,
+      "each vertex owns three coordinates (x, y, z), each with its mass");
   ASSERT_EQ(M.rows(), 12) << "M must be 3n x 3n = 12 x 12 for n = 4 vertices";
   ASSERT_EQ(M.cols(), 12) << "M must be 3n x 3n = 12 x 12 for n = 4 vertices";
   Eigen::VectorXd diagonal(12);
