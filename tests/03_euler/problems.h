@@ -85,6 +85,51 @@ void expect_each_mass_divides_its_own_force(StepFn&& step, double h, Factor&& fa
   }
 }
 
+/// n independent damped springs: m_i qddot_i = -k_i q_i - b_i qdot_i (K = -diag(k)).
+inline Dynamics damped_oscillators(const VectorXd& m, const VectorXd& k, const VectorXd& b) {
+  return Dynamics(
+      m,
+      [k, b](const VectorXd& q, const VectorXd& v, VectorXd& f) {
+        f = -k.cwiseProduct(q) - b.cwiseProduct(v);
+      },
+      [k](const VectorXd&, MatrixXd& K) { K = -k.asDiagonal().toDenseMatrix(); });
+}
+
+/// Takes one step of `step` (dt = 0.15) on three independent damped springs at once (n = 3:
+/// m = (0.5, 2, 4.5), k = (2, 3.5, 0.5), b = (0.3, 0, 0.8), from q = (0.9, -1.4, 0.3),
+/// v = (-0.6, 0.8, -1.1)) and the same step on each spring alone (n = 1), and checks, degree of
+/// freedom by degree of freedom, that row i of (q+, v+) is what spring i alone gives: the
+/// springs do not interact, so a step that moves only q[0] and v[0] (written for one degree of
+/// freedom), divides every force by one mass or mixes two entries fails it.
+template <class StepFn>
+void expect_each_coordinate_steps_as_its_own_spring(StepFn&& step, const std::string& method) {
+  VectorXd m(3), k(3), b(3), q(3), v(3);
+  m << 0.5, 2.0, 4.5;
+  k << 2.0, 3.5, 0.5;
+  b << 0.3, 0.0, 0.8;
+  q << 0.9, -1.4, 0.3;
+  v << -0.6, 0.8, -1.1;
+  const double h = 0.15;
+  State y(q, v);
+  Workspace ws(3);
+  step(damped_oscillators(m, k, b), h, y, ws);
+  Eigen::MatrixXd together(3, 2), alone(3, 2);
+  together << y.q, y.v;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    State yi = state(q[i], v[i]);
+    Workspace wi(1);
+    step(damped_oscillators(m.segment(i, 1), k.segment(i, 1), b.segment(i, 1)), h, yi, wi);
+    alone.row(i) << yi.q[0], yi.v[0];
+  }
+  EXPECT_TRUE(matrices_agree(
+      "(q+, v+) of one " + method + " step on three independent damped springs (m = 0.5, 2, "
+      "4.5; k = 2, 3.5, 0.5; b = 0.3, 0, 0.8; dt = 0.15), row i against the same step on "
+      "spring i alone (n = 1)",
+      alone, together, 1e-12,
+      "a step moves every degree of freedom: update the whole vectors (y.q += dt * y.v, not "
+      "y.q[0]) and divide force i by mass i, so that each spring moves as it would alone"));
+}
+
 /// Takes one step of `step` twice from the same state (q, v) = ((0.9, -1.4, 0.3), (-0.6, 0.8,
 /// -1.1)) on three springs of different masses, the second time with the workspace the first
 /// step left behind (its contents are garbage on entry either way), and checks that both steps

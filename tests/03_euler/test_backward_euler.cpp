@@ -24,6 +24,7 @@ wb::State step(const wb::Dynamics& d, wb::State y, double h) {
 
 WB_TEST(BackwardEuler, EnergyShrinksByOneOverOnePlusZSquaredEachStep, 2, "backward_euler_step") {
   expect_same_step_twice(wb::backward_euler_step, "backward Euler");
+  expect_each_coordinate_steps_as_its_own_spring(wb::backward_euler_step, "backward Euler");
   expect_energy_factor_each_step(
       wb::backward_euler_step, {0.1, 0.5, 1.5, 8.0}, [](double z) { return 1 / (1 + z * z); },
       "1 / (1 + z^2)", kLinearFormHint);

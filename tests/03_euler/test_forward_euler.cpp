@@ -27,6 +27,19 @@ WB_TEST(ForwardEuler, EnergyGrowsByOnePlusZSquaredEachStep, 3, "forward_euler_st
 WB_TEST(ForwardEuler, OneStepMapHasDeterminantOnePlusZSquared, 1, "forward_euler_step") {
   const double m = 0.5, k = 4.5, w = 3.0;
   const wb::Dynamics d = oscillator(m, k);
+  const auto one_step = [&](double q, double v) {
+    wb::State y = state(q, v);
+    wb::Workspace ws(1);
+    wb::forward_euler_step(d, 0.1, y, ws);
+    return Eigen::Vector2d(y.q[0], y.v[0]);
+  };
+  expect_answers_in_a_row(
+      "(q+, v+) = (q + dt v, v - dt k q / m) of one forward Euler step (m = 0.5, k = 4.5, "
+      "dt = 0.1)",
+      "(q, v) = (1.2, -0.7)", Eigen::Vector2d(1.2 - 0.1 * 0.7, -0.7 - 0.1 * 9.0 * 1.2),
+      [&] { return one_step(1.2, -0.7); }, "(q, v) = (-0.4, 2.5)",
+      Eigen::Vector2d(-0.4 + 0.1 * 2.5, 2.5 + 0.1 * 9.0 * 0.4),
+      [&] { return one_step(-0.4, 2.5); }, 1e-14, kNewVelocityHint);
   for (double z : {0.3, 1.2}) {
     const double h = z / w;
     const Eigen::Matrix2d S = one_step_matrix([&](wb::State y) {
@@ -59,6 +72,7 @@ WB_TEST(ForwardEuler, ConvergesWithOrderOneOnADampedCubicSpring, 2, "forward_eul
 }
 
 WB_TEST(ForwardEuler, DividesEachForceByItsOwnMass, 1, "forward_euler_step") {
+  expect_each_coordinate_steps_as_its_own_spring(wb::forward_euler_step, "forward Euler");
   wb::test::expect_each_mass_divides_its_own_force(
       wb::forward_euler_step, 0.2, [](double z) { return 1 + z * z; }, "1 + z^2",
       "M^-1 f divides force i by mass i: f.cwiseQuotient(d.m), not by d.m[0] or by the total "

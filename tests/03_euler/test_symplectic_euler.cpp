@@ -45,7 +45,8 @@ WB_TEST(SymplecticEuler, KeepsItsModifiedEnergyConstantOver100000Steps, 3,
                         "constant (z = h w = " + fmt(z) + ", m = 2.5, k = 10, h = " + fmt(h) + ")",
                         worst, Order::at_most, 1e-10, 0.0,
                         std::string(kOrderHint) + ". Drifting q before the kick keeps 1/2 (m v^2 "
-                        "+ k q^2 + h k q v) instead"))
+                        "+ k q^2 + h k q v) instead; and v+ = v + dt f / m: divide the force by "
+                        "the mass"))
         << "  (worst at step " << worst_step << " of 100000)";
   }
 }
@@ -113,6 +114,7 @@ WB_TEST(SymplecticEuler, ConvergesWithOrderOneOnADampedCubicSpring, 2, "symplect
 }
 
 WB_TEST(SymplecticEuler, KicksEachDegreeOfFreedomWithItsOwnMass, 1, "symplectic_euler_step") {
+  expect_each_coordinate_steps_as_its_own_spring(wb::symplectic_euler_step, "symplectic Euler");
   wb::VectorXd m(3), k(3);
   m << 0.5, 2.0, 4.5;
   k << 2.0, 2.0, 0.5;  // w = 2, 1, 1/3

@@ -76,6 +76,11 @@ WB_TEST(ExplicitRK, GivesEachTableausEnergyFactorPerStep, 2, "explicit_rk_step")
         wb::explicit_rk_step(wb::ButcherTableau::rk4(), dd, h, y, ws);
       },
       "explicit RK (RK4 tableau)");
+  expect_each_coordinate_steps_as_its_own_spring(
+      [](const wb::Dynamics& dd, double h, wb::State& y, wb::Workspace& ws) {
+        wb::explicit_rk_step(wb::ButcherTableau::kutta3(), dd, h, y, ws);
+      },
+      "explicit RK (Kutta 3 tableau)");
   const double m = 2.5, k = 10.0, w = 2.0;
   const wb::Dynamics d = oscillator(m, k);
   for (const Case& c : cases)

@@ -17,6 +17,22 @@ const char* kHeunHint =
 }
 
 WB_TEST(Heun, EnergyGrowsByOnePlusZ4Over4EachStep, 3, "heun_step") {
+  // One step on m q'' = -k q is y+ = (I + h L + h^2 L^2 / 2) y, L = [0 1; -w^2 0] on (q, v).
+  const double w2 = 4.0, h = 0.1;  // m = 2.5, k = 10
+  const auto one_step = [h](double q, double v) {
+    wb::State y = state(q, v);
+    wb::Workspace ws(1);
+    wb::heun_step(oscillator(2.5, 10.0), h, y, ws);
+    return Eigen::Vector2d(y.q[0], y.v[0]);
+  };
+  const auto taylor = [&](double q, double v) {
+    return Eigen::Vector2d(q + h * v - h * h * w2 * q / 2, v - h * w2 * q - h * h * w2 * v / 2);
+  };
+  expect_answers_in_a_row(
+      "(q+, v+) of one Heun step, (I + h L + h^2 L^2 / 2) (q, v) (m = 2.5, k = 10, dt = 0.1)",
+      "(q, v) = (1.3, -0.4)", taylor(1.3, -0.4), [&] { return one_step(1.3, -0.4); },
+      "(q, v) = (-0.8, 2.1)", taylor(-0.8, 2.1), [&] { return one_step(-0.8, 2.1); }, 1e-14,
+      kHeunHint);
   expect_energy_factor_each_step(
       wb::heun_step, {0.1, 0.5, 1.5}, [](double z) { return 1 + std::pow(z, 4) / 4; },
       "1 + z^4/4", kHeunHint);
@@ -39,6 +55,7 @@ WB_TEST(Heun, GrowsAtEveryStepSize, 1, "heun_step") {
 
 WB_TEST(Heun, DividesEachForceByItsOwnMass, 1, "heun_step") {
   expect_same_step_twice(wb::heun_step, "Heun");
+  expect_each_coordinate_steps_as_its_own_spring(wb::heun_step, "Heun");
   wb::test::expect_each_mass_divides_its_own_force(
       wb::heun_step, 0.3, [](double z) { return 1 + std::pow(z, 4) / 4; }, "1 + z^4/4",
       "each slope is A^-1 f: force i divided by mass i (wb::slope does it)");

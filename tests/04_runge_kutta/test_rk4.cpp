@@ -69,6 +69,7 @@ WB_TEST(RK4, IsBoundedAtZ282AndGrowsAtZ29, 2, "rk4_step") {
 
 WB_TEST(RK4, DividesEachForceByItsOwnMass, 1, "rk4_step") {
   expect_same_step_twice(wb::rk4_step, "RK4");
+  expect_each_coordinate_steps_as_its_own_spring(wb::rk4_step, "RK4");
   wb::test::expect_each_mass_divides_its_own_force(
       wb::rk4_step, 0.3, rk4_energy_factor, "1 - z^6/72 + z^8/576",
       "each slope is A^-1 f: force i divided by mass i (wb::slope does it)");
