@@ -176,6 +176,14 @@ WB_TEST(GravityGradient, MatchesCentralFiniteDifferencesOfTheGravityPotential, 2
   EXPECT_TRUE(same_answer_twice("dV_g/dx at x = (1.5, -2, 4), m = 0.45, called twice",
                                 wb::gravity_gradient({1.5, -2.0, 4.0}, m, g),
                                 wb::gravity_gradient({1.5, -2.0, 4.0}, m, g)));
+  const Eigen::Vector3d down(0.0, 0.0, -9.81);
+  wb::test::expect_answers_in_a_row(
+      "dV_g/dx = -m g at x = (1.5, -2, 4)", "m = 0.45, g = (0.8, -1.2, -9.81)",
+      Eigen::Vector3d(-0.45 * 0.8, 0.45 * 1.2, 0.45 * 9.81),
+      [&] { return wb::gravity_gradient({1.5, -2.0, 4.0}, m, g); }, "m = 1.3, g = (0, 0, -9.81)",
+      Eigen::Vector3d(0.0, 0.0, 1.3 * 9.81),
+      [&] { return wb::gravity_gradient({1.5, -2.0, 4.0}, 1.3, down); }, 1e-14,
+      "dV_g/dx = -m g with the mass and the g it is given");
   for (const Eigen::Vector3d& x : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.5, -2.0, 4.0)}) {
     const Eigen::VectorXd fd = wb::test::central_gradient(
         [&](const Eigen::VectorXd& y) { return -m * g.dot(y); }, x);

@@ -134,12 +134,26 @@ WB_TEST(GravityPotentialEnergy, IsMinusMassTimesGDotX, 2, "gravity_potential_ene
   EXPECT_TRUE(near_rel("V_g at height z = 2 (m = 0.35, g = (0, 0, -9.81))", m * 9.81 * 2.0,
                        wb::gravity_potential_energy({0.4, -3.0, 2.0}, m, g), 1e-13, 1e-12,
                        "V_g = -m g^T x = m |g| z: it grows with height, so mind the sign"));
+  // Below the origin's level (g . x > 0) V_g is negative: it is linear in x, not a magnitude.
+  const char* below_hint =
+      "V_g = -m g^T x is linear in x, so it is negative where g . x > 0 (below the origin's "
+      "level) and keeps falling the further the particle goes along g: m |g . x| is a mistake "
+      "that only points with g . x < 0 hide";
+  EXPECT_TRUE(near_rel("V_g at depth z = -1.5, below the origin (g . x > 0; m = 0.35, "
+                       "g = (0, 0, -9.81))",
+                       -m * 9.81 * 1.5, wb::gravity_potential_energy({0.4, -3.0, -1.5}, m, g),
+                       1e-13, 1e-12, below_hint));
   const Eigen::Vector3d tilted(1.5, -2.0, -6.0);
   const Eigen::Vector3d x(0.7, 1.3, -0.2);
   EXPECT_TRUE(near_rel("V_g with a tilted g = (1.5, -2, -6), m = 0.35",
                        -m * (1.5 * 0.7 - 2.0 * 1.3 + 6.0 * 0.2),
                        wb::gravity_potential_energy(x, m, tilted), 1e-13, 1e-12,
                        "use the whole vector g, not its z component only"));
+  EXPECT_TRUE(near_rel("V_g at x = (2, -1, -0.5) with the tilted g = (1.5, -2, -6), where "
+                       "g . x = 8 > 0 (m = 0.35)",
+                       -m * (1.5 * 2.0 + 2.0 * 1.0 + 6.0 * 0.5),
+                       wb::gravity_potential_energy({2.0, -1.0, -0.5}, m, tilted), 1e-13, 1e-12,
+                       below_hint));
 }
 
 WB_TEST(GravityPotentialEnergy, LosesTheWorkThatGravityDoes, 1, "gravity_potential_energy") {
@@ -151,4 +165,13 @@ WB_TEST(GravityPotentialEnergy, LosesTheWorkThatGravityDoes, 1, "gravity_potenti
                        m * g.dot(b - a),
                        wb::gravity_potential_energy(a, m, g) - wb::gravity_potential_energy(b, m, g),
                        1e-12, 1.0, "V_g = -m g^T x"));
+  // From a (g . a = -35.5) across the level g . x = 0 to c (g . c = 14.5).
+  const Eigen::Vector3d c(2.0, -1.5, 0.4);
+  EXPECT_TRUE(near_rel("V_g(a) - V_g(c) = work of m g from a to c, across g . x = 0 (m = 1.8)",
+                       m * g.dot(c - a),
+                       wb::gravity_potential_energy(a, m, g) -
+                           wb::gravity_potential_energy(c, m, g),
+                       1e-12, 1.0,
+                       "V_g = -m g^T x has no kink where g . x changes sign: gravity keeps "
+                       "doing work m g^T (c - a) past that level, so no absolute value"));
 }
