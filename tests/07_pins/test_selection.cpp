@@ -29,6 +29,22 @@ Eigen::VectorXd some_q(int n) {
 }
 const char* kShapeHint = "P has one ROW per free coordinate and one column per coordinate of q: "
                          "3(n - p) x 3n, so that q^ = P q";
+
+// P's shape 3(n - p) x 3n, then every entry against the identity's rows of the free coordinates
+// (selection_in_test). The caller stops when HasFatalFailure() (a wrong shape).
+void expect_selection(const Eigen::SparseMatrix<double>& P, int n, const Eigen::VectorXi& pinned,
+                      const std::string& pinned_text, const std::string& rows_hint,
+                      const std::string& entries_hint) {
+  const auto rows = static_cast<int>(3 * (n - pinned.size()));
+  const std::string where = "for n = " + std::to_string(n) + ", pinned {" + pinned_text + "} (" +
+                            std::to_string(rows) + " x " + std::to_string(3 * n) + ")";
+  ASSERT_TRUE(near("rows of P " + where, rows, static_cast<double>(P.rows()), 0, rows_hint));
+  ASSERT_TRUE(near("columns of P " + where, 3 * n, static_cast<double>(P.cols()), 0, kShapeHint));
+  EXPECT_TRUE(matrices_near("P for n = " + std::to_string(n) + ", pinned vertices {" +
+                                pinned_text + "}",
+                            Eigen::MatrixXd(wb::test::selection_in_test(n, pinned)),
+                            Eigen::MatrixXd(P), 0.0, entries_hint));
+}
 }  // namespace
 
 WB_TEST(SelectionMatrix, PicksTheFreeCoordinatesInOrder, 2, "selection_matrix") {
@@ -37,19 +53,29 @@ WB_TEST(SelectionMatrix, PicksTheFreeCoordinatesInOrder, 2, "selection_matrix") 
   const Eigen::SparseMatrix<double> P = wb::selection_matrix(n, pinned);
   EXPECT_TRUE(same_answer_twice("P for n = 5, pinned {1, 3}, built twice", Eigen::MatrixXd(P),
                                 Eigen::MatrixXd(wb::selection_matrix(n, pinned))));
-  ASSERT_TRUE(near("rows of P for n = 5, pinned {1, 3} (9 x 15)", 9,
-                   static_cast<double>(P.rows()), 0, kShapeHint));
-  ASSERT_TRUE(near("columns of P for n = 5, pinned {1, 3} (9 x 15)", 15,
-                   static_cast<double>(P.cols()), 0, kShapeHint));
-  EXPECT_TRUE(matrices_near("P for n = 5, pinned vertices {1, 3}",
-                            Eigen::MatrixXd(wb::test::selection_in_test(n, pinned)),
-                            Eigen::MatrixXd(P), 0.0,
-                            "row r of P is the row of the identity of the r-th FREE coordinate "
-                            "(vertices 0, 2, 4 here, x, y, z each)"));
+  expect_selection(P, n, pinned, "1, 3", kShapeHint,
+                   "row r of P is the row of the identity of the r-th FREE coordinate "
+                   "(vertices 0, 2, 4 here, x, y, z each)");
+  if (HasFatalFailure()) return;
   const Eigen::VectorXd q = some_q(n);
   Eigen::VectorXd expected(9);
   expected << q.segment<3>(0), q.segment<3>(6), q.segment<3>(12);
   EXPECT_TRUE(matrices_near("q^ = P q", expected, P * q, 1e-15));
+}
+
+WB_TEST(SelectionMatrix, PicksTheFreeCoordinatesWithNeighbouringUnsortedPinsAtBothEnds, 1,
+        "selection_matrix") {
+  // Vertices 3 and 4 are neighbours, 0 and 7 the first and the last; the list is not sorted.
+  const int n = 8;
+  const Eigen::VectorXi pinned = pins({7, 3, 0, 4});
+  const Eigen::SparseMatrix<double> P = wb::selection_matrix(n, pinned);
+  expect_selection(P, n, pinned, "7, 3, 0, 4",
+                   std::string(kShapeHint) + "; every pinned vertex removes three rows, two "
+                   "neighbouring ones six",
+                   "row 3 r + c of P selects coordinate c of the r-th FREE vertex (1, 2, 5, 6 "
+                   "here): the row of free vertex i is 3 (i - number of pinned vertices before "
+                   "i), counting each of two neighbouring pins, the first vertex's too, and "
+                   "whatever order the pin list is in");
 }
 
 WB_TEST(SelectionMatrix, TimesItsTransposeIsTheIdentity, 1, "selection_matrix") {
@@ -97,6 +123,15 @@ WB_TEST(PinnedPositions, HoldThePinnedCoordinatesAndZerosElsewhere, 2, "pinned_p
   EXPECT_TRUE(matrices_near("b for n = 6, pinned {0, 5}", expected, b, 1e-14,
                             "b = q - P^T P q keeps the PINNED coordinates and is zero at the "
                             "free ones"));
+  const Eigen::VectorXd q2 = -2.0 * q;
+  Eigen::VectorXd expected2 = Eigen::VectorXd::Zero(3 * n);
+  expected2.segment<6>(6) = q2.segment<6>(6);
+  wb::test::expect_answers_in_a_row(
+      "b", "n = 6, pinned {0, 5}", expected,
+      [&] { return wb::pinned_positions(q, wb::test::selection_in_test(n, pinned)); },
+      "n = 6, pinned {2, 3}, q times -2", expected2,
+      [&] { return wb::pinned_positions(q2, wb::test::selection_in_test(n, pins({2, 3}))); }, 1e-14,
+      "b keeps the pinned coordinates of the q it is given");
 }
 
 WB_TEST(PinnedPositions, AreInvisibleToTheSelection, 1, "pinned_positions") {
@@ -136,6 +171,18 @@ WB_TEST(FullCoordinates, MoveOnlyTheFreeVertices, 1, "full_coordinates") {
   const Eigen::VectorXd q = wb::full_coordinates(q_hat, P, b);
   EXPECT_TRUE(same_answer_twice("q = P^T q^ + b for n = 4, pinned {0}, called twice", q,
                                 wb::full_coordinates(q_hat, P, b)));
+  Eigen::VectorXd b2 = Eigen::VectorXd::Zero(12);
+  b2.segment<3>(6) << -0.5, 4.0, 1.5;  // vertex 2 pinned this time
+  const Eigen::SparseMatrix<double> P2 = wb::test::selection_in_test(n, pins({2}));
+  Eigen::VectorXd expected2(12);
+  expected2 << q_hat.head<6>(), -0.5, 4.0, 1.5, q_hat.tail<3>();
+  Eigen::VectorXd expected(12);
+  expected << 1.0, 2.0, 3.0, q_hat;
+  wb::test::expect_answers_in_a_row(
+      "q = P^T q^ + b", "n = 4, pinned {0}", expected,
+      [&] { return wb::full_coordinates(q_hat, P, b); }, "n = 4, pinned {2}", expected2,
+      [&] { return wb::full_coordinates(q_hat, P2, b2); }, 1e-15,
+      "P^T puts the free coordinates back in place, b adds the pinned ones");
   ASSERT_EQ(q.size(), 12) << "q is the full 3n-vector";
   EXPECT_TRUE(matrices_near("the pinned vertex 0 in q", b.head<3>(), q.head<3>(), 1e-15,
                             "a pinned vertex sits at b, whatever q^ is"));
