@@ -32,8 +32,8 @@ void FastKernels::accel(const std::vector<Anchor>& anchors, const Eigen::VectorX
 // One explicit step
 // ---------------------------------------------------------------------------------------------
 
-void FastKernels::explicit_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
-                                Eigen::VectorXd& v) {
+void FastKernels::whole_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
+                             Eigen::VectorXd& v) {
   const double h = setup_.dt;
   switch (setup_.integrator) {
     case Integrator::forward_euler:  // (eq. 3.4)
@@ -92,7 +92,9 @@ void FastKernels::explicit_step(const std::vector<Anchor>& anchors, Eigen::Vecto
       }
       v += (h / 6) * (a1_ + 2 * a2_ + 2 * a3_ + a4_);
       break;
-    case Integrator::linearly_implicit: break;
+    case Integrator::linearly_implicit:  // the driver's three stages
+    case Integrator::backward_euler:     // refused by the constructor
+      break;
   }
 }
 

@@ -29,8 +29,8 @@ class FastKernels final : public StepKernels {
   const Scene& scene() const override { return setup_; }
   const Setup& setup() const { return setup_; }
 
-  void explicit_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
-                     Eigen::VectorXd& v) override;
+  void whole_step(const std::vector<Anchor>& anchors, Eigen::VectorXd& q,
+                  Eigen::VectorXd& v) override;
   void assemble(long step, const std::vector<Anchor>& anchors, const Eigen::VectorXd& q,
                 const Eigen::VectorXd& v) override;
   std::optional<StepMatrixPivots> factorise() override;

@@ -139,7 +139,7 @@ bool cpu_has_avx() {
 // ---------------------------------------------------------------------------------------------
 
 // RK4 in its Runge-Kutta-Nystrom form (eq. 4.3 with a force independent of v, as the branch of
-// explicit_step below), each stage's vector arithmetic in ONE pass over the coordinates: the
+// whole_step below), each stage's vector arithmetic in ONE pass over the coordinates: the
 // pass after a force evaluation turns f into a_i = M^-1 f + g, zeroes f for the next
 // evaluation and writes the next stage position; the last one updates q and v from a_1..a_4.
 // No temporaries, no separate zeroing, inverse-mass or gravity passes: 12 arrays written per

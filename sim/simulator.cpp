@@ -32,6 +32,10 @@ FastKernels::~FastKernels() = default;
 
 FastKernels::FastKernels(Setup setup) : setup_(std::move(setup)) {
   CoordinateMasses per(setup_);  // validates the scene first
+  if (setup_.integrator == Integrator::backward_euler)
+    throw std::invalid_argument("backward Euler is chapter 3's dense 6n x 6n solve, which the fast kernels do "
+                                "not have: step the scene with wb::textbook_kernels (chapter 7's "
+                                "wb::Simulation), or with linearly_implicit, its sparse linearisation");
   springs_ = SpringSet(setup_.mesh);
   m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   const int n = vertices();

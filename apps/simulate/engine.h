@@ -1,16 +1,20 @@
-// The engines behind `./workbook simulate`: a run records the frames of a scene file.
-//   simulate()           the build's engine: the fast one (sim/, wb::sim::Simulator) in the
-//                        reference program, the chapters' textbook path in the student's
-//                        (engine_fast.cpp, engine_student.cpp: each program links one of them)
-//   simulate_textbook()  the chapters' functions through chapter 7's given driver
-//                        wb::Simulation (every integrator the scene can name), and chapter 3's
-//                        dense backward Euler through wb::integrate
+// The engines behind `./workbook simulate`: a run records the frames of a scene file. Every
+// fixed-step run is one loop, run_driver, over the workbook's step driver (wb/step_driver.h)
+// on one of its kernel sets:
+//   simulate()           the build's engine: the fast kernels (sim/) in the reference program
+//                        (the chapters' for backward Euler, which the fast kernels do not
+//                        have, and the fast engine's adaptive pairs), the chapters' textbook
+//                        kernels in the student's (engine_fast.cpp, engine_student.cpp: each
+//                        program links one of them)
+//   simulate_textbook()  the chapters' functions as the driver's kernels
+//                        (wb::textbook_kernels: every integrator the scene can name)
 #pragma once
 
 #include "progress.h"
 #include "scene_file.h"
 
 #include "wb/scene.h"
+#include "wb/step_driver.h"
 
 #include <Eigen/Core>
 
@@ -50,6 +54,10 @@ class Recorder {
   Progress& progress_;
   Run run_;
 };
+
+/// The scene's steps from rest on `driver` (built for file.scene()), the frames recorded with
+/// the kernels' energies; the run's method names the integrator and the kernels.
+Run run_driver(StepDriver& driver, const SceneFile& file, Progress& progress);
 
 Run simulate(const SceneFile& scene, Progress& progress);
 /// Throws SceneError for the adaptive pairs, which no chapter has.

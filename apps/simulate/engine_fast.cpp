@@ -1,6 +1,6 @@
-// The reference program's engine: the fast simulator of sim/ (wb::sim::Simulator, and the
-// adaptive pairs of wb::sim::AdaptiveNystrom); chapter 3's dense backward Euler, which the fast
-// engine does not have, on the reference chapters (engine.h).
+// The reference program's engine: the fast kernels of sim/ behind the step driver, and the
+// adaptive pairs of wb::sim::AdaptiveNystrom; chapter 3's dense backward Euler, which the fast
+// kernels do not have, on the reference chapters' kernels (engine.h).
 #include "engine.h"
 
 #include "wb/sim/adaptive.h"
@@ -15,7 +15,7 @@ const char* const kBuild = "reference";
 
 namespace {
 
-// The scene for the Simulator (or, whatever its integrator, the adaptive pairs).
+// The scene for the fast kernels (or, whatever its integrator, the adaptive pairs).
 sim::Setup setup(const SceneFile& file) {
   static const std::map<std::string, sim::Solver> solvers = {
       {"ldlt", sim::Solver::ldlt}, {"cg", sim::Solver::cg}, {"automatic", sim::Solver::automatic}};
@@ -26,19 +26,10 @@ sim::Setup setup(const SceneFile& file) {
 }
 
 // (An indefinite step matrix, the exact Hessian on compressed springs, stops the run with
-// wb::IndefiniteStep before the step: the engine checks its factorisation.)
-Run fixed_steps(const SceneFile& file, Recorder& rec) {
-  sim::Simulator sim(setup(file));
-  rec.record(0, sim.q(), sim.energy());
-  const long steps = file.steps();
-  for (long n = 1; n <= steps; ++n) {
-    sim.step();
-    if (rec.due(n)) rec.record(n, sim.q(), sim.energy());
-    else rec.tick(n);
-  }
-  std::string method = name(sim.scene().integrator);
-  if (!is_explicit(sim.scene().integrator)) method += ", " + sim.solver_description();
-  return rec.finish(method + " (fast engine, sim/)", steps);
+// wb::IndefiniteStep before the step: the driver checks the kernels' factorisation.)
+Run fixed_steps(const SceneFile& file, Progress& progress) {
+  StepDriver driver(sim::fast_kernels(setup(file)));
+  return run_driver(driver, file, progress);
 }
 
 Run adaptive(const SceneFile& file, Progress& progress) {
@@ -65,10 +56,9 @@ Run adaptive(const SceneFile& file, Progress& progress) {
 }  // namespace
 
 Run simulate(const SceneFile& file, Progress& progress) {
-  if (file.integrator == "backward_euler") return simulate_textbook(file, progress);
   if (file.adaptive()) return adaptive(file, progress);
-  Recorder rec(file, progress);
-  return fixed_steps(file, rec);
+  if (file.scene().integrator == Integrator::backward_euler) return simulate_textbook(file, progress);
+  return fixed_steps(file, progress);
 }
 
 }  // namespace wb::simulate

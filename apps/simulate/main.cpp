@@ -30,7 +30,7 @@ using namespace wb::simulate;
 std::string advice(const SceneFile& scene, const wb::Diverged& e) {
   std::ostringstream out;
   out.precision(3);
-  const bool exp = scene.integrator != "linearly_implicit" && scene.integrator != "backward_euler";
+  const bool exp = !scene.adaptive() && wb::is_explicit(scene.scene().integrator);
   if (exp && std::isfinite(e.stable_dt_bound()) && e.stable_dt_bound() > 0)
     out << "What to change: \"dt\" (now " << scene.dt << ") to at most " << 0.9 * e.stable_dt_bound()
         << ", or \"integrator\": \"linearly_implicit\", stable at every dt.";

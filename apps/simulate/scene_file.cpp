@@ -202,6 +202,28 @@ Eigen::VectorXi read_pins(const json& root, const Mesh& mesh) {
 // Forces, integrator and the run
 // ---------------------------------------------------------------------------------------------
 
+// The scene file's integrators: wb::Integrator's (the workbook's list of the fixed-step ones,
+// stepped by the step driver), and the fast engine's adaptive pairs (sim/adaptive.h).
+const std::map<std::string, Integrator> kFixedStep = {
+    {"forward_euler", Integrator::forward_euler}, {"backward_euler", Integrator::backward_euler},
+    {"symplectic_euler", Integrator::symplectic_euler}, {"heun", Integrator::heun},
+    {"rk4", Integrator::rk4}, {"linearly_implicit", Integrator::linearly_implicit}};
+const std::set<std::string> kAdaptivePairs = {"dopri54", "rk87"};
+
+std::set<std::string> integrator_names() {
+  std::set<std::string> names = kAdaptivePairs;
+  for (const auto& [key, integrator] : kFixedStep) names.insert(key);
+  return names;
+}
+
+// Chapter 3's backward Euler solves a dense 6n x 6n system each step.
+void check_backward_euler_size(const SceneFile& s) {
+  if (s.integrator == "backward_euler" && s.mesh.vertices() > 1000)
+    throw SceneError("integrator", "backward_euler is chapter 3's dense 6n x 6n solve: expected at most 1000 "
+                                   "vertices, got " + std::to_string(s.mesh.vertices()) +
+                                   "; use linearly_implicit, its sparse form");
+}
+
 void read_run(const json& root, double duration_override, SceneFile& s) {
   if (root.contains("gravity")) {
     const json& g = root.at("gravity");
@@ -210,9 +232,8 @@ void read_run(const json& root, double duration_override, SceneFile& s) {
     s.g = {g[0].get<double>(), g[1].get<double>(), g[2].get<double>()};
   }
   s.damping = optional_number(root, "", "damping", 0);
-  s.integrator = choice(required(root, "", "integrator"), "integrator",
-                        {"forward_euler", "backward_euler", "symplectic_euler", "heun", "rk4",
-                         "linearly_implicit", "dopri54", "rk87"});
+  s.integrator = choice(required(root, "", "integrator"), "integrator", integrator_names());
+  check_backward_euler_size(s);
   if (root.contains("hessian"))
     s.hessian = choice(root.at("hessian"), "hessian", {"exact", "projected"}) == "projected"
                     ? Hessian::projected : Hessian::exact;
@@ -234,13 +255,12 @@ void read_run(const json& root, double duration_override, SceneFile& s) {
 }  // namespace
 
 Scene SceneFile::scene() const {
-  static const std::map<std::string, Integrator> integrators = {
-      {"forward_euler", Integrator::forward_euler}, {"symplectic_euler", Integrator::symplectic_euler},
-      {"heun", Integrator::heun}, {"rk4", Integrator::rk4}, {"linearly_implicit", Integrator::linearly_implicit}};
   Scene s(mesh, pinned, g, dt, damping, hessian);
-  if (const auto it = integrators.find(integrator); it != integrators.end()) s.integrator = it->second;
+  if (const auto it = kFixedStep.find(integrator); it != kFixedStep.end()) s.integrator = it->second;
   return s;
 }
+
+bool SceneFile::adaptive() const { return kAdaptivePairs.count(integrator) > 0; }
 
 long SceneFile::steps() const { return std::lround(duration / dt); }
 

@@ -38,14 +38,15 @@ struct SceneFile {
   double tolerance = 1e-6;   ///< the adaptive pairs' error per step
   double dt = 0, duration = 0, fps = 30;
 
-  /// The scene as the workbook's wb::Scene (checks it), with its integrator when it is one of
-  /// wb::Integrator's (backward Euler and the adaptive pairs are the engines' own choices).
+  /// The scene as the workbook's wb::Scene (checks it), stepped by its integrator when that is
+  /// one of wb::Integrator's (the fixed-step ones); an adaptive pair's steps are its own.
   Scene scene() const;
   /// Steps of dt over the duration: round(duration / dt).
   long steps() const;
   /// The frame times 0, 1/fps, 2/fps, ... <= duration.
   Eigen::VectorXd frame_times() const;
-  bool adaptive() const { return integrator == "dopri54" || integrator == "rk87"; }
+  /// dopri54 or rk87: an adaptive pair of the fast engine (sim/adaptive.h), not a wb::Integrator.
+  bool adaptive() const;
 };
 
 /// Reads and checks a scene file. duration_override > 0 replaces the file's duration (for a

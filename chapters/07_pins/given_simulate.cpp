@@ -88,7 +88,7 @@ MeshState rest_state(const Scene& scene) {
 
 namespace {
 
-// The explicit integrators of chapters 3 and 4, as the scene names them (a workspace of 4
+// The whole-step integrators of chapters 3 and 4, as the scene names them (a workspace of 4
 // slopes each, as wb::integrate gives: a step may use any of them).
 Method chapter_method(Integrator integrator) {
   switch (integrator) {
@@ -96,9 +96,10 @@ Method chapter_method(Integrator integrator) {
     case Integrator::symplectic_euler: return {"symplectic Euler", symplectic_euler_step};
     case Integrator::heun: return {"Heun", heun_step};
     case Integrator::rk4: return {"RK4", rk4_step};
+    case Integrator::backward_euler: return {"backward Euler", backward_euler_step};
     case Integrator::linearly_implicit: break;
   }
-  throw std::invalid_argument(std::string(name(integrator)) + " is not an explicit integrator");
+  throw std::invalid_argument(std::string(name(integrator)) + " is not a whole-step integrator");
 }
 
 bool same_anchors(const std::vector<Anchor>& a, const std::vector<Anchor>& b) {
@@ -115,13 +116,13 @@ bool any_spring_compressed(const Mesh& mesh, const VectorXd& q) {
 }
 
 // M, (1 + dt alpha) M and P once; f and K each step; the check's LDL^T with its pattern
-// analysed once. An explicit integrator: the scene as equations of motion, made again when the
-// anchors change.
+// analysed once. A whole-step integrator (explicit, or backward Euler): the scene as equations
+// of motion, made again when the anchors change.
 class TextbookKernels final : public StepKernels {
  public:
   explicit TextbookKernels(const Scene& scene) : scene_(scene) {
     validate_scene(scene_);
-    if (is_explicit(scene_.integrator)) {  // chapter 3's or 4's step: no M, no P
+    if (is_whole_step(scene_.integrator)) {  // chapter 3's or 4's step: no M, no P
       method_ = chapter_method(scene_.integrator);
       dynamics_ = std::make_unique<Dynamics>(mesh_dynamics(scene_));
       workspace_ = std::make_unique<Workspace>(3 * scene_.mesh.vertices(), method_.stages);
@@ -137,7 +138,7 @@ class TextbookKernels final : public StepKernels {
 
   const Scene& scene() const override { return scene_; }
 
-  void explicit_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) override {
+  void whole_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) override {
     if (!same_anchors(anchors, anchors_))
       anchors_ = anchors, dynamics_ = std::make_unique<Dynamics>(mesh_dynamics(scene_, anchors_));
     State y(q, v);

@@ -5,9 +5,9 @@
 // exact or projected spring Hessian, as the scene says) with the anchors (outside springs to
 // points, e.g. a mouse) set between steps; the driver checks that the step's matrix is
 // positive definite (wb/step_check.h); then the linearly-implicit step is taken, reduced to the
-// free coordinates when something is pinned (the plain chapter 6 step when nothing is). With an
-// explicit integrator (forward or symplectic Euler, Heun, RK4) it is chapter 3's or 4's step on
-// the scene as a wb::Dynamics (mesh_dynamics). Given code, not an exercise.
+// free coordinates when something is pinned (the plain chapter 6 step when nothing is). With
+// another integrator (forward, symplectic or backward Euler, Heun, RK4) it is chapter 3's or
+// 4's step on the scene as a wb::Dynamics (mesh_dynamics). Given code, not an exercise.
 #pragma once
 
 #include "assembly.h"
@@ -55,8 +55,9 @@ MeshState rest_state(const Scene& scene);
 /// damping and the anchors), factorise the check of the step's matrix (an LDL^T, its pattern
 /// analysed once, when the exact Hessian meets a compressed spring: else the matrix is positive
 /// definite by construction), solve chapter 7's reduced_step (chapter 6's
-/// linearly_implicit_step when nothing is pinned) on M_step = (1 + dt alpha) M; an explicit
-/// integrator's step is chapter 3's or 4's on mesh_dynamics(scene, anchors). Validates the scene.
+/// linearly_implicit_step when nothing is pinned) on M_step = (1 + dt alpha) M; another
+/// integrator's step (an explicit one, or chapter 3's dense backward Euler) is chapter 3's or
+/// 4's on mesh_dynamics(scene, anchors). Validates the scene.
 std::unique_ptr<StepKernels> textbook_kernels(const Scene& scene);
 
 /// A scene's simulation on the chapters' functions: the workbook's step driver

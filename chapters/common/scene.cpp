@@ -36,11 +36,16 @@ const char* name(Integrator integrator) {
     case Integrator::heun: return "Heun";
     case Integrator::rk4: return "RK4";
     case Integrator::linearly_implicit: return "linearly-implicit Euler";
+    case Integrator::backward_euler: return "backward Euler";
   }
   return "?";
 }
 
-bool is_explicit(Integrator integrator) { return integrator != Integrator::linearly_implicit; }
+bool is_explicit(Integrator integrator) {
+  return integrator != Integrator::linearly_implicit && integrator != Integrator::backward_euler;
+}
+
+bool is_whole_step(Integrator integrator) { return integrator != Integrator::linearly_implicit; }
 
 void validate_scene(const Scene& scene) {
   validate_mesh(scene.mesh);

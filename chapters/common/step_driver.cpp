@@ -65,8 +65,8 @@ void StepDriver::step(VectorXd& q, VectorXd& v) {
   require_size("state q", q.size(), m3_.size());
   require_size("state v", v.size(), m3_.size());
   if (!E_0_) set_start(q, v);
-  if (is_explicit(scene().integrator))
-    kernels_->explicit_step(anchors_, q, v);
+  if (is_whole_step(scene().integrator))
+    kernels_->whole_step(anchors_, q, v);
   else
     implicit_step(q, v);
   ++steps_;

@@ -1,11 +1,13 @@
 // Tests of chapter 7's given driver (not graded, reference build): a free mesh at rest falls
 // exactly with g (translations are in K's null space), pinned vertices stay put, the energies
-// add up, and bad arguments are refused.
+// add up, bad arguments are refused, and chapter 3's backward Euler steps through it.
+#include "euler.h"
 #include "simulate.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace {
 const Eigen::Vector3d g(0.0, 0.0, -9.81);
@@ -61,4 +63,21 @@ TEST(Simulation, RefusesBadArguments) {
   EXPECT_THROW(sim.run(s, 10, 0), std::invalid_argument);
   s.v.resize(4);
   EXPECT_THROW(sim.step(s), std::invalid_argument);
+}
+
+TEST(Simulation, StepsChapter3sBackwardEulerAsWbIntegrateDoes) {
+  // wb::Integrator::backward_euler: chapter 3's dense step on the scene as a wb::Dynamics,
+  // through the driver's whole-step stage, the same steps as wb::integrate takes
+  const wb::Mesh c = wb::chain(6, 0.1, 300.0, 0.02);
+  const wb::Scene scene(c, Eigen::VectorXi::Constant(1, 0), g, 0.005, wb::Integrator::backward_euler);
+  wb::Simulation sim(scene);
+  const wb::MeshState rest = wb::rest_state(scene);
+  const wb::MeshState end = sim.run(rest, 40, 40).back();
+  const wb::State expected = wb::integrate({"backward Euler", wb::backward_euler_step},
+                                           wb::mesh_dynamics(scene), wb::State(rest.q, rest.v), 0.005, 40);
+  EXPECT_EQ((end.q - expected.q).lpNorm<Eigen::Infinity>(), 0.0) << "positions after 40 steps";
+  EXPECT_EQ((end.v - expected.v).lpNorm<Eigen::Infinity>(), 0.0) << "velocities after 40 steps";
+  EXPECT_GT((end.q - rest.q).lpNorm<Eigen::Infinity>(), 1e-3) << "the chain should have fallen";
+  EXPECT_EQ(sim.stable_dt_bound(), std::numeric_limits<double>::infinity()) << "stable at every dt";
+  EXPECT_STREQ(wb::name(scene.integrator), "backward Euler");
 }

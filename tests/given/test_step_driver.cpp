@@ -43,8 +43,8 @@ class ScriptedKernels final : public wb::StepKernels {
  public:
   ScriptedKernels(const wb::Scene& scene, Script& script) : scene_(scene), s_(script) {}
   const wb::Scene& scene() const override { return scene_; }
-  void explicit_step(const std::vector<wb::Anchor>& anchors, Eigen::VectorXd& q,
-                     Eigen::VectorXd& v) override {
+  void whole_step(const std::vector<wb::Anchor>& anchors, Eigen::VectorXd& q,
+                  Eigen::VectorXd& v) override {
     s_.calls.push_back("explicit"), s_.anchors = anchors.size();
     v.setConstant(s_.v_after), q += scene_.dt * v;
   }

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -82,4 +84,18 @@ TEST(OneDriver, TheArticlesSceneRunsWithTheScenesDefaultsOnBothKernelSets) {
   wb::sim::Simulator again(scene);
   for (int n = 0; n < 20; ++n) s = textbook.step(s), again.step();
   EXPECT_LT(max_difference(s.q, again.q()), 1e-10) << "the two kernel sets after 20 steps";
+}
+
+TEST(OneDriver, TheFastKernelsRefuseBackwardEulerAndSayWhichKernelsTakeIt) {
+  const wb::Scene scene(wb::chain(5, 0.1, 50.0, 0.01), Eigen::VectorXi::Constant(1, 0),
+                        Eigen::Vector3d(0, 0, -9.81), 0.01, wb::Integrator::backward_euler);
+  try {
+    wb::sim::Simulator fast(scene);
+    FAIL() << "expected std::invalid_argument for backward Euler on the fast kernels";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    for (const char* words : {"backward Euler", "wb::textbook_kernels", "linearly_implicit"})
+      EXPECT_NE(what.find(words), std::string::npos) << "expected \"" << words << "\" in: " << what;
+  }
+  EXPECT_NO_THROW(wb::Simulation(scene).step(wb::rest_state(scene))) << "the chapters' kernels take it";
 }

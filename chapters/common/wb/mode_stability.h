@@ -34,6 +34,7 @@ inline void oscillator_step(Integrator integrator, const Oscillator& o, double h
       q += h * v;
       return;
     case Integrator::linearly_implicit:
+    case Integrator::backward_euler:
       v = (v - h * o.w2 * q) / (1 + h * o.alpha + h * h * o.w2);
       q += h * v;
       return;

@@ -27,12 +27,20 @@ enum class Hessian {
   projected,  ///< 1 - l0/l clamped at 0: -K positive semi-definite, M - dt^2 K positive definite
 };
 
-/// The time integrators a scene can name (chapters 3, 4 and 6). Backward Euler (chapter 3's
-/// dense solve) is not among them: its mesh version is the linearly-implicit step.
-enum class Integrator { forward_euler, symplectic_euler, heun, rk4, linearly_implicit };
-/// "forward Euler", "symplectic Euler", "Heun", "RK4", "linearly-implicit Euler"
+/// The time integrators a scene can name, each stepped by the step driver with the scene's dt
+/// (chapters 3, 4 and 6): the one list of the workbook's fixed-step integrators. Backward Euler
+/// is chapter 3's dense 6n x 6n solve, which only the chapters' kernels (textbook_kernels)
+/// take; its sparse linearisation is the linearly-implicit step. The adaptive pairs of sim/
+/// (sim/adaptive.h: Dormand-Prince 5(4), Prince-Dormand 8(7)) choose their own steps and are
+/// not a scene's integrator.
+enum class Integrator { forward_euler, symplectic_euler, heun, rk4, linearly_implicit, backward_euler };
+/// "forward Euler", "symplectic Euler", "Heun", "RK4", "linearly-implicit Euler", "backward Euler"
 const char* name(Integrator integrator);
+/// forward and symplectic Euler, Heun, RK4: stable only below a step bound
 bool is_explicit(Integrator integrator);
+/// Whether the kernels take the integrator's step whole (StepKernels::whole_step): all but the
+/// linearly-implicit step, which the driver takes in three stages.
+bool is_whole_step(Integrator integrator);
 
 struct Scene {
   Mesh mesh;                 ///< checked with validate_mesh

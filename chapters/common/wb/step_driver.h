@@ -31,7 +31,8 @@ namespace wb {
 ///   factorise  its matrix, and say what the factorisation showed (the driver refuses a matrix
 ///              that is not positive definite before the step is taken);
 ///   solve      v^+, then q^+ = q + dt P^T v^+ (pinned coordinates unchanged).
-/// An explicit integrator's step (eq. 3.4, 3.11, 4.2, 4.3) is one stage.
+/// An explicit integrator's step (eq. 3.4, 3.11, 4.2, 4.3), and chapter 3's dense backward
+/// Euler (eq. 3.8), is one stage.
 class StepKernels {
  public:
   virtual ~StepKernels() = default;
@@ -39,8 +40,10 @@ class StepKernels {
   /// The scene the kernels were built for (validated by their constructor).
   virtual const Scene& scene() const = 0;
 
-  /// One step of the scene's explicit integrator: (q, v) -> (q+, v+), in place.
-  virtual void explicit_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) = 0;
+  /// One whole step of the scene's integrator when it is not the linearly-implicit one
+  /// (is_whole_step: the explicit ones, backward Euler): (q, v) -> (q+, v+), in place. Kernels
+  /// that do not have the scene's integrator refuse the scene at construction.
+  virtual void whole_step(const std::vector<Anchor>& anchors, VectorXd& q, VectorXd& v) = 0;
 
   /// The implicit step, stage 1: f and K at (q, v) with the anchors, into the step's system.
   /// `step` is the number of the step being taken (1 for the first), for the kernels' own
@@ -113,7 +116,8 @@ class StepDriver {
   /// The largest stable dt of the scene's explicit integrator on the mode omega_max with the
   /// scene's damping (wb/mode_stability.h): 2 / omega for symplectic Euler and 2 sqrt 2 / omega
   /// for RK4 undamped, 0 for forward Euler and Heun undamped (they gain energy at every dt);
-  /// infinity for the linearly-implicit step and for a scene without stiffness.
+  /// infinity for the implicit steps (linearly-implicit, backward Euler) and for a scene
+  /// without stiffness.
   double stable_dt_bound() const;
 
   /// The energies of (q, v) (the kernels' energy stage).

@@ -41,7 +41,9 @@
 
 namespace wb::sim {
 
-/// The scene (wb/scene.h) names the integrator: the one list of the workbook.
+/// The scene (wb/scene.h) names the integrator: wb::Integrator, the workbook's one list of the
+/// fixed-step integrators (the fast kernels take all but backward Euler; the adaptive pairs of
+/// adaptive.h choose their own steps and are not in it).
 using wb::Integrator;
 using wb::is_explicit;
 using wb::name;
