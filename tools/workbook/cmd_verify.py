@@ -99,10 +99,16 @@ def verify_chapter(chapter, build_dir, jobs):
                                   {o.test.name: o.observations}, trusted)
 
     mutants, mistakes = [], []
-    public = {t.name for t in tests if not t.hidden}
+    public_tests = [t for t in tests if not t.hidden]
     for path in mutant_files(chapter):
         program = exe(build_dir, mutant_program(chapter, path))
         finished, failed, message, observed = runner.run_together(program, observe=True)
+        # The signature as check sees it: the public tests one process each (a mistake that
+        # keeps state between calls fails different tests when they share a process).
+        alone = {o.test.name: o for o in runner.run_all(program, public_tests, jobs=jobs,
+                                                        observe=True)}
+        for name, o in alone.items():
+            failed[name] = failed.get(name, False) or not o.passed
         caught_by = sorted(n for n, f in failed.items() if f and n in graded)
         caught = bool(caught_by) or not finished
         mutants.append({"name": path.stem, "mistake": mistake_of(path), "caught": caught,
@@ -113,7 +119,7 @@ def verify_chapter(chapter, build_dir, jobs):
         problems += borrowed_expectations(path.stem, observed, trusted)
         mistakes.append(diagnosis.Mistake(
             path.stem, path.stem.split(".")[0], mistake_of(path),
-            {t: observed.get(t, []) for t in caught_by if t in public}))
+            {t: o.observations or [] for t, o in alone.items() if o.status == "failed"}))
     problems += diagnose_mutants(chapter, tests, mutants, mistakes)
     return {
         "graded_tests": len(tests),
