@@ -80,6 +80,22 @@ WB_TEST(BackwardEuler, ConvergesWithOrderOneOnTheSpring, 1, "backward_euler_step
 }
 
 WB_TEST(BackwardEuler, ConvergesWithOrderOneOnADampedCubicSpring, 2, "backward_euler_step") {
+  // One step in closed form: with K = df/dq at q^t, the two rows give
+  //   v+ = (v + dt f(q, v) / m) / (1 - dt^2 K(q) / m),   q+ = q + dt v+.
+  // The force linearised anywhere but q^t (at v, at the mass...) converges with order 1 as
+  // well, so only this one step tells the linearisation point.
+  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
+  const double q = 1.2, v = -0.5, h = 0.2;
+  const double f = -p.k * q - p.c * q * q * q - p.b * v, K = -p.k - 3 * p.c * q * q;
+  const double v_next = (v + h * f / p.m) / (1 - h * h * K / p.m);
+  wb::VectorXd expected(2), got(2);
+  expected << q + h * v_next, v_next;
+  const wb::State yp = step(p.dynamics(), state(q, v), h);
+  got << yp.q[0], yp.v[0];
+  EXPECT_TRUE(matrices_near("(q+, v+) of one step on " + p.describe() + " from (q, v) = (1.2, "
+                            "-0.5), dt = 0.2", expected, got, 1e-12,
+                            "linearise the force about the state at the START of the step: "
+                            "K = df/dq evaluated at q^t (d.K(y.q, K)), c = f(q^t, v^t) - K q^t"));
   expect_order_on_the_cubic_spring(
       wb::backward_euler_step, "backward Euler", 1.0, 2e-3, 4,
       "a nonlinear force is not K q: linearise it, f(q) ~ K q + c with c = f(q^t) - K q^t, and "
