@@ -171,12 +171,13 @@ void expect_energy_factor_each_step(StepFn&& step, const std::vector<double>& zs
       Workspace ws(1);
       for (int n = 1; n <= 25; ++n) {
         const double E = oscillator_energy(m, k, y);
-        const std::string from = state_text(y);
         step(d, h, y, ws);
+        // The label names the run's start, not the state before this step: that state is the
+        // code under test's, and a label must not depend on it (the grader matches labels).
         const std::string what = "energy factor per step E(y+)/E(y), expected " + factor_text +
                                  " (z = h w = " + fmt(z) + "; m = " + fmt(m) + ", k = " + fmt(k) +
-                                 ", h = " + fmt(h) + ", step " + std::to_string(n) + " from " +
-                                 from + ")";
+                                 ", h = " + fmt(h) + ", step " + std::to_string(n) +
+                                 " of a run from " + state_text(y0) + ")";
         ASSERT_TRUE(near_rel(what, factor(z), oscillator_energy(m, k, y) / E, 1e-12, 1.0, hint));
       }
     }

@@ -43,6 +43,22 @@ WB_TEST(Heun, ConvergesWithOrderTwoOnTheSpring, 2, "heun_step") {
 }
 
 WB_TEST(Heun, ConvergesWithOrderTwoOnADampedCubicSpring, 2, "heun_step") {
+  // One step in closed form, y+ = y + dt/2 (F(y) + F(y + dt F(y))) with F(q, v) = (v, f/m).
+  // On a linear force every second-order method with these stability factors agrees with
+  // Heun; the explicit midpoint rule y + dt F(y + dt/2 F(y)) passed every other public check.
+  const CubicSpring p{0.8, 2.0, 1.5, 0.3};
+  const auto F = [&p](const Eigen::Vector2d& y) {
+    return Eigen::Vector2d(y[1], (-p.k * y[0] - p.c * std::pow(y[0], 3) - p.b * y[1]) / p.m);
+  };
+  const double h = 0.25;
+  const Eigen::Vector2d y0(1.2, -0.5);
+  const Eigen::Vector2d expected = y0 + h / 2 * (F(y0) + F(y0 + h * F(y0)));
+  wb::State y = state(y0[0], y0[1]);
+  wb::Workspace ws(1);
+  wb::heun_step(p.dynamics(), h, y, ws);
+  EXPECT_TRUE(matrices_near("(q+, v+) of one Heun step on " + p.describe() + " from (q, v) = "
+                            "(1.2, -0.5), dt = 0.25", expected, Eigen::Vector2d(y.q[0], y.v[0]),
+                            1e-12, kHeunHint));
   expect_order_on_the_cubic_spring(wb::heun_step, "Heun", 2.0, 0.02, 4,
                                    "the second slope takes the WHOLE trial state y~ = y + dt "
                                    "kappa_1, its velocity too: the force here depends on v "
