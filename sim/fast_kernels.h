@@ -40,7 +40,7 @@ class FastKernels final : public StepKernels {
 
   MeshEnergy energy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const override;
   std::string description() const override;  ///< "fast engine (sim/, CG, multigrid)": the solver in use
-  std::string stages(long steps_taken) const;
+  std::string stages() const;
   std::string solver_description() const;
   double last_residual() const;
   Solver solver_in_use() const { return solver_; }
@@ -62,8 +62,7 @@ class FastKernels final : public StepKernels {
   // the implicit step being taken: its number - 1, its solver's choices
   long steps_ = 0;
   bool constant_ = false;     // this step reuses the linear scene's factorised A
-  bool trial_ = false;        // this step is one of Solver::automatic's timed trial steps
-  Clock::time_point trial_start_{}, phase_start_{};
+  Clock::time_point phase_start_{};
   double energy_before_ = 0;  // the energy safeguard's: the total energy before the step
   Eigen::VectorXd q_old_, v_old_, du_, xt_;  // the energy safeguard's vectors
 
@@ -71,7 +70,8 @@ class FastKernels final : public StepKernels {
   void accel(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
              Eigen::VectorXd& a);
   void rk4_nystrom_step(Eigen::VectorXd& q, Eigen::VectorXd& v);  // RK4 without velocity stages, fused
-  void choose_solver(const Eigen::VectorXd& q);  // Solver::automatic's trial
+  void choose_solver(const Eigen::VectorXd& q);  // Solver::automatic's trial, before a step
+  void follow_trial();  // solver_ = the trial's candidate
   bool solve_cg(Eigen::VectorXd& q, Eigen::VectorXd& v);
   void finish_step(Eigen::VectorXd& q, Eigen::VectorXd& v);  // the safeguard, the trial's time
   void newton_safeguard(Eigen::VectorXd& q, Eigen::VectorXd& v);

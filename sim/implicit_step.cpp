@@ -1,7 +1,8 @@
 // The fast kernels' linearly-implicit step (chapters 6-7), as the driver's three stages
-// (wb/step_driver.h): assemble, factorise, solve. Around them: the solver trial of
-// Solver::automatic, the generic path (Skips::pattern off), assembly through the indices found
-// once, LDL^T or CG, and CG's fall-back to LDL^T (solve asks the driver for the step again).
+// (wb/step_driver.h): assemble, factorise, solve. Around them: Solver::automatic's trial (the
+// policy of solver_trial.h), the generic path (Skips::pattern off), assembly through the
+// indices found once, LDL^T or CG, and CG's fall-back to LDL^T (solve asks the driver for the
+// step again).
 #include "fast_kernels.h"
 #include "implicit_systems.h"
 
@@ -33,15 +34,17 @@ void FastKernels::phase(double& total) {
   phase_start_ = now;
 }
 
-// The trial: 3 steps each of LDL^T, CG with the scene's preconditioner, CG with the other.
+void FastKernels::follow_trial() {
+  solver_ = imp_->trial.candidate() == SolverTrial::Candidate::ldlt ? Solver::ldlt : Solver::cg;
+}
+
+// The trial (solver_trial.h): the candidate of this step, its clock started.
 void FastKernels::choose_solver(const Eigen::VectorXd& q) {
   Implicit& s = *imp_;
-  trial_ = setup_.solver == Solver::automatic && steps_ < 9;
-  if (trial_) trial_start_ = Clock::now();
-  if (!trial_ || s.cg_failed) return;
-  solver_ = steps_ < 3 ? Solver::ldlt : Solver::cg;
-  s.use_other = steps_ >= 6;
-  if (steps_ == 0 && s.cg_built && !s.constant) {
+  if (!s.trial.running()) return;
+  s.trial.start_step();
+  follow_trial();
+  if (s.trial.at_first_step() && s.cg_built && !s.constant) {
     // The multigrid hierarchy (its aggregates follow the coupling strengths it first sees,
     // and are kept) built from the first step's matrix, as for a scene that names it, rather
     // than at the trial's seventh step. (f_ is zeroed by assemble: the forces written here go.)
@@ -51,19 +54,13 @@ void FastKernels::choose_solver(const Eigen::VectorXd& q) {
   }
 }
 
-// After the solve: the energy safeguard, and the trial step's time (keeping the fastest solver,
-// LDL^T when CG failed, after the ninth).
+// After the solve: the energy safeguard, and the trial step's time (after the last, the trial
+// keeps the fastest solver).
 void FastKernels::finish_step(Eigen::VectorXd& q, Eigen::VectorXd& v) {
   if (setup_.max_newton_iterations > 1) newton_safeguard(q, v);
-  if (!trial_) return;
-  Implicit& s = *imp_;
-  double& best = s.trial[steps_ / 3];
-  best = std::min(best, since(trial_start_));
-  if (steps_ == 8) {
-    const int pick = s.cg_failed ? 0 : static_cast<int>(std::min_element(s.trial, s.trial + 3) - s.trial);
-    solver_ = pick == 0 ? Solver::ldlt : Solver::cg;
-    s.use_other = pick == 2;
-  }
+  if (!imp_->trial.running()) return;
+  imp_->trial.finish_step();
+  follow_trial();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -217,8 +214,8 @@ bool FastKernels::solve_cg(Eigen::VectorXd& q, Eigen::VectorXd& v) {
     // it so) or CG did not converge: the automatic choice falls back to LDL^T for good, and
     // the driver takes the step again (q, v unchanged).
     if (setup_.solver == Solver::automatic && s.ldl_built) {
-      solver_ = Solver::ldlt;
-      s.cg_failed = true;
+      s.trial.cg_failed();
+      follow_trial();
       return false;
     }
     throw std::runtime_error(

@@ -4,22 +4,16 @@
 #pragma once
 
 #include "fast_kernels.h"
+#include "solver_trial.h"
 
 #include <Eigen/SparseCholesky>
 
-#include <chrono>
 #include <optional>
-#include <limits>
 #include <utility>
 #include <vector>
 
 namespace wb::sim {
 namespace detail {
-
-using Clock = std::chrono::steady_clock;
-inline double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // ---------------------------------------------------------------------------------------------
 // Slots: the unknowns of one solver, gather and scatter
@@ -208,14 +202,12 @@ struct FastKernels::Implicit {
   Eigen::SparseMatrix<double> generic_M, generic_P;  // (1 + dt alpha) M and P, made once
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> generic_ldlt;
   Eigen::SparseMatrix<double> generic_A;
-  // automatic: the trial steps' best times (LDL^T, CG with the scene's preconditioner, CG with
-  // the other one: block-Jacobi or multigrid), and which CG is in use
+  // automatic: its choice (solver_trial.h), and CG with the other preconditioner
+  // (block-Jacobi or multigrid), one of its candidates
+  detail::SolverTrial trial;
   PreconditionedCG cg_other;
-  bool use_other = false;
-  double trial[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity()};
-  bool cg_failed = false;  // automatic: CG met an indefinite matrix, LDL^T from then on
-  PreconditionedCG& active_cg() { return use_other ? cg_other : cg; }
+  bool uses_other_cg() const { return trial.candidate() == detail::SolverTrial::Candidate::cg_other; }
+  PreconditionedCG& active_cg() { return uses_other_cg() ? cg_other : cg; }
 };
 
 }  // namespace wb::sim

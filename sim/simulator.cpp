@@ -21,9 +21,6 @@
 
 namespace wb::sim {
 
-using detail::Clock;
-using detail::since;
-
 // ---------------------------------------------------------------------------------------------
 // Construction: the stages a scene needs
 // ---------------------------------------------------------------------------------------------
@@ -65,6 +62,7 @@ FastKernels::FastKernels(Setup setup) : setup_(std::move(setup)) {
   if (implicit || !skip.stiffness) {
     imp_ = std::make_unique<Implicit>();
     Implicit& s = *imp_;
+    s.trial = detail::SolverTrial(implicit && setup_.solver == Solver::automatic);
     const double mass_factor = 1 + (implicit ? setup_.dt * setup_.damping : 0.0);
     // automatic also tries CG with the other preconditioner (block-Jacobi or multigrid)
     const auto other = setup_.preconditioner == PreconditionedCG::Preconditioner::multigrid
@@ -175,7 +173,7 @@ void Simulator::run(long steps) {
   for (long n = 0; n < steps; ++n) step();
 }
 
-std::string Simulator::stages() const { return fast_->stages(steps_taken()); }
+std::string Simulator::stages() const { return fast_->stages(); }
 const Setup& Simulator::scene() const { return fast_->setup(); }
 const PhaseTimes& Simulator::times() const { return fast_->times(); }
 void Simulator::reset_times() { fast_->times() = PhaseTimes{}; }
@@ -192,7 +190,7 @@ std::string FastKernels::solver_description() const {
   if (solver_ == Solver::ldlt) return "LDLT";
   using P = PreconditionedCG::Preconditioner;
   P p = setup_.preconditioner;
-  if (imp_->use_other) p = p == P::multigrid ? P::block_jacobi : P::multigrid;
+  if (imp_->uses_other_cg()) p = p == P::multigrid ? P::block_jacobi : P::multigrid;
   return p == P::multigrid ? "CG, multigrid" : p == P::block_jacobi ? "CG, block-Jacobi" : "CG, Jacobi";
 }
 
@@ -208,7 +206,7 @@ double FastKernels::last_residual() const {
   return r.norm() / s.ldl.b.norm();
 }
 
-std::string FastKernels::stages(long steps_taken) const {
+std::string FastKernels::stages() const {
   std::ostringstream out;
   const Skips& skip = setup_.skips;
   const bool implicit = !is_explicit(setup_.integrator);
@@ -235,7 +233,7 @@ std::string FastKernels::stages(long steps_taken) const {
       out << "energy safeguard: up to " << setup_.max_newton_iterations - 1
           << " more Newton iterations when a step raises the energy\n";
     out << "solver: " << name(setup_.solver);
-    if (setup_.solver == Solver::automatic && steps_taken >= 9) out << " (chose " << solver_description() << ")";
+    if (setup_.solver == Solver::automatic && !imp_->trial.running()) out << " (chose " << solver_description() << ")";
     out << "\n";
     if (imp_->cg_built && !imp_->generic)
       out << (imp_->cgs.u.identity() && skip.reduction ? "CG: no reduction (nothing pinned)\n"

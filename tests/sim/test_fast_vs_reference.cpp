@@ -10,6 +10,7 @@
 #include "wb/sim/multigrid.h"
 #include "wb/sim/oscillator.h"
 #include "wb/sim/simulator.h"
+#include "../../sim/solver_trial.h"  // private to sim/: the automatic choice's policy
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -550,3 +551,26 @@ TEST(Simulator, RejectsBadScenesWithClearErrors) {
 }
 
 }  // namespace
+
+// Solver::automatic's policy (sim/solver_trial.h, private): the order in which it tries the
+// candidates and what ends it; which one it keeps depends on the clock, so only that it keeps one.
+TEST(SolverTrial, TriesEachCandidateThreeStepsThenKeepsOneAndLdltAfterACgFailure) {
+  using Trial = sim::detail::SolverTrial;
+  using C = Trial::Candidate;
+  Trial trial(true);
+  std::string order;
+  while (trial.running()) {
+    order += "012"[static_cast<int>(trial.candidate())];
+    trial.start_step();
+    trial.finish_step();
+  }
+  EXPECT_EQ(order, "000111222") << "LDL^T, CG, CG with the other preconditioner, 3 steps each";
+  const C kept = trial.candidate();
+  EXPECT_TRUE(kept == C::ldlt || kept == C::cg || kept == C::cg_other);
+  Trial failing(true);
+  failing.start_step(), failing.finish_step();
+  failing.cg_failed();
+  EXPECT_FALSE(failing.running()) << "a CG failure ends the trial";
+  EXPECT_EQ(failing.candidate(), C::ldlt);
+  EXPECT_FALSE(Trial(false).running()) << "a named solver has no trial";
+}
