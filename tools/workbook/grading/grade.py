@@ -173,8 +173,9 @@ def trusted_verdict(outcome, run, trusted):
         observed = None
         why = f"its record of what the checks observed was not written by the tests ({e})"
     outcome.observations = observations.with_trusted_expectations(observed or [], trusted)
+    claims_a_pass = outcome.passed or outcome.message.startswith(runner.PASSED_THEN_EXIT)
     outcome.message = observations.graded_message(outcome.message, trusted, outcome.observations)
-    if not (outcome.passed or outcome.message.startswith(runner.PASSED_THEN_EXIT)):
+    if not claims_a_pass:
         return outcome
     if observed is not None:
         ok, why = observations.verdict(trusted, observed)

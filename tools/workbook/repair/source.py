@@ -12,6 +12,15 @@ def cindex():
     try:
         import clang.cindex as ci
     except ImportError:
+        ci = None
+    if ci is None and Path("/usr/lib/python3/dist-packages/clang").is_dir():
+        import sys   # a python3 of one's own (pyenv, a venv) does not see Debian's packages
+        sys.path.append("/usr/lib/python3/dist-packages")
+        try:
+            import clang.cindex as ci
+        except ImportError:
+            ci = None
+    if ci is None:
         raise WorkbookError("the repair search parses your file with libclang's Python bindings, "
                             "which are missing: install the Debian package python3-clang-14 "
                             "(./workbook hint installs it when run as root)")
