@@ -34,6 +34,22 @@ class Edit:
         return self.start < other.end and other.start < self.end
 
 
+PAST_THE_END = re.compile(r"(<\s*[\w.\[\]()]+\.(size|rows|cols)\(\)\s*\+\s*\d+"
+                          r"|<=\s*[\w.\[\]()]+\.(size|rows|cols)\(\))\s*;")
+
+
+def runs_past_the_end(src, e):
+    """True when the edit makes a for loop's condition run its index up to a container's
+    size or beyond (i < E.rows() + 1, i <= v.size()): such a "repair" reads past the end, and
+    can pass the tests only by the luck of undefined behaviour."""
+    start = src.text.rfind("for", 0, e.start)
+    if start < 0 or src.text.find(")", e.end) < 0:
+        return False
+    line_end = src.text.find("\n", e.end)
+    edited = src.text[start:e.start] + e.text + src.text[e.end:line_end if line_end >= 0 else None]
+    return bool(PAST_THE_END.search(edited))
+
+
 def rules(extra=()):
     table = json.loads(MODEL.read_text())["rules"]
     return table + list(extra)

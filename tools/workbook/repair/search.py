@@ -79,7 +79,8 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
     if src.errors:
         return Result([], 0, 0, time.monotonic() - start, set(),
                       "libclang could not parse the file: " + str(src.errors[0]), src)
-    singles = edits.generate(src, edits.rules(target.extra_rules))
+    singles = [e for e in edits.generate(src, edits.rules(target.extra_rules))
+               if not edits.runs_past_the_end(src, e)]
     state = {"tried": 0, "total": len(singles)}
     deadline = start + budget
 
