@@ -15,7 +15,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 from workbook import common, diagnosis, runner  # noqa: E402
-from workbook.repair import batch, feedback, sanitized, search, source  # noqa: E402
+from workbook.repair import batch, feedback, sanitized, search  # noqa: E402
 
 BUILD = Path(sys.argv.pop(1) if len(sys.argv) > 1 else ROOT / "build").resolve()
 CASES = ROOT / "tests" / "tools" / "repairs"

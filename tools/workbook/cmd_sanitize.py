@@ -11,7 +11,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from . import runner
-from .common import ROOT, WorkbookError, chapters, cmake_build, say
+from .common import ROOT, WorkbookError, chapters, cmake_build, sanitizer_options, say
 
 SANITIZER_ENV = {
     "ASAN_OPTIONS": "halt_on_error=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1:"
@@ -67,11 +67,7 @@ def run(args):
         targets.append("test_given")
     say(f"building {len(targets)} test programs with -fsanitize=address,undefined in "
         f"{args.build_dir} ...")
-    # -O1 -g1: line numbers in the reports, and a build that costs less than Release.
-    # Warnings are the main build's business (with -Werror in CI), not this one's.
-    cmake_build(args.build_dir, targets=targets, options={
-        "WB_SANITIZE": "ON", "WB_MUTANTS": "OFF", "CMAKE_BUILD_TYPE": "Debug", "WB_WERROR": "OFF",
-        "CMAKE_CXX_FLAGS_DEBUG": "-O1 -g1", "WB_CHAPTER_FILTER": args.chapter_filter})
+    cmake_build(args.build_dir, targets=targets, options=sanitizer_options(args.chapter_filter))
     env = dict(os.environ, **SANITIZER_ENV)
     total, bad = 0, []
     for target in targets:

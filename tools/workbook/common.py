@@ -123,6 +123,15 @@ def cmake_configure(build_dir=DEFAULT_BUILD, options=None):
     _configured.add(key)
 
 
+def sanitizer_options(chapter_filter=""):
+    """The CMake options of the sanitizer build (ASan + UBSan), one place for `sanitize` and for
+    check's re-run of a crashed test, which share its folder: -O1 -g1 gives line numbers in the
+    reports at less cost than Release; warnings are the main build's business."""
+    return {"WB_SANITIZE": "ON", "WB_MUTANTS": "OFF", "CMAKE_BUILD_TYPE": "Debug",
+            "WB_WERROR": "OFF", "CMAKE_CXX_FLAGS_DEBUG": "-O1 -g1",
+            "WB_CHAPTER_FILTER": chapter_filter}
+
+
 def cmake_build(build_dir=DEFAULT_BUILD, targets=None, options=None, keep_going=False):
     """Configures if needed and builds `targets` (all when None), showing its progress.
     Raises with the log on error."""

@@ -15,7 +15,6 @@ import re
 import shlex
 import subprocess
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from .. import runner
@@ -34,10 +33,14 @@ def splice(text, edits):
     return "".join(out)
 
 
+def own_names(src):
+    """The names the file declares itself (its functions, helpers, file-scope constants)."""
+    return set(src.file_scope) | {f.name for f in src.functions}
+
+
 def renames(src, k):
-    """The splices that rename the file's own names (its functions, helpers, file-scope
-    constants) with the suffix of copy k."""
-    names = set(src.file_scope) | {f.name for f in src.functions}
+    """The splices that rename the file's own names with the suffix of copy k."""
+    names = own_names(src)
     out = []
     toks = src.tokens
     for i, (s, e, spelling, kind) in enumerate(toks):
@@ -51,7 +54,7 @@ def renames(src, k):
 
 def copy_text(src, k, edit_set):
     ren = renames(src, k)
-    names = set(src.file_scope) | {f.name for f in src.functions}
+    names = own_names(src)
     pieces = []
     for e in edit_set:
         text = e.text
@@ -198,7 +201,7 @@ def run_tests(exe_path, variant, tests, timeout, fail_fast=True):
         env = dict(os.environ, WB_REPAIR_VARIANT=str(variant))
         try:
             subprocess.run(args, capture_output=True, timeout=timeout, cwd=tmp, env=env,
-                           preexec_fn=runner.limits(2048) if hasattr(runner, "limits") else None)
+                           preexec_fn=runner.limits(2048))
         except subprocess.TimeoutExpired:
             return set(), set(tests)
         data = runner.read_report(report) or {}

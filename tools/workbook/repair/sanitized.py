@@ -10,8 +10,7 @@ import os
 import re
 from pathlib import Path
 
-from .. import runner
-from ..common import ROOT, cmake_build, say
+from ..common import cmake_build, sanitizer_options, say
 
 ENV = {"ASAN_OPTIONS": "halt_on_error=1:abort_on_error=0:detect_leaks=0:handle_abort=1:"
                        "detect_stack_use_after_return=1",
@@ -45,9 +44,7 @@ def rerun(chapter, tests, build_dir, timeout=120):
     target = f"test_{chapter.name}_student"
     say(f"  re-running {len(tests)} test(s) of chapter {chapter.number} under the sanitizers "
         f"(a build of its own in {folder.name}; the first one takes a minute or two) ...")
-    cmake_build(folder, targets=[target], options={
-        "WB_SANITIZE": "ON", "WB_MUTANTS": "OFF", "CMAKE_BUILD_TYPE": "Debug", "WB_WERROR": "OFF",
-        "CMAKE_CXX_FLAGS_DEBUG": "-O1 -g1", "WB_CHAPTER_FILTER": ""})
+    cmake_build(folder, targets=[target], options=sanitizer_options())
     env = dict(os.environ, **ENV)
     out = {}
     for t in tests:
