@@ -227,14 +227,8 @@ def print_chapter(r, explain=None):
                 say(f"             (and {len(failures) - 1} more failed check(s) in this test)")
         if explain and mark == "FAIL":
             from .repair import feedback
-            result = feedback.run(ch, e, [o.test.name for o in results], explain[0],
-                                  indent="         ")
-            for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", explain[1],
-                                       f"./workbook hint {ch.number} {e.name}"):
-                say("         " + line)
-            png, why = feedback.picture(ch, e, explain[0])
-            if png:
-                say(f"         a picture of what your {e.name} does, beside the true solution: {png}")
+            feedback.explain(ch, e, [o.test.name for o in results], explain[0], explain[1],
+                             indent="         ")
 
 
 def write_report(path, results):

@@ -95,19 +95,12 @@ def search_repair(ch, e, r, args):
     if not outcomes or all(o.passed for o in outcomes) or \
             all(o.status == "not_implemented" for o in outcomes):
         return False
-    result = feedback.run(ch, e, [o.test.name for o in outcomes], args.build_dir, args.budget)
-    command = f"./workbook hint {ch.number} {e.name}"
-    for line in feedback.lines(result, f"chapters/{ch.name}/{e.file}", args.show, command):
-        say(line)
-    if not result.found:
-        say_numbers(r, e)
-    png, why = feedback.picture(ch, e, args.build_dir)
-    if png:
-        say(f"a picture of what your {e.name} does, beside the true solution: {png}")
-    elif why:
-        say(f"(no picture of your {e.name}: {why})")
+    result = feedback.explain(ch, e, [o.test.name for o in outcomes], args.build_dir, args.show,
+                              args.budget)
     if result.found:
-        say(f"(the written hints of {e.name}: {command} --no-search)")
+        say(f"(the written hints of {e.name}: ./workbook hint {ch.number} {e.name} --no-search)")
+    else:
+        say_numbers(r, e)
     return result.found
 
 

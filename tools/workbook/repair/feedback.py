@@ -27,6 +27,21 @@ def run(chapter, exercise, tests, build_dir, budget=BUDGET, quiet=False, indent=
                          quiet=quiet)
 
 
+def explain(chapter, exercise, tests, build_dir, show=False, budget=BUDGET, indent=""):
+    """The whole feedback of one failing exercise, printed: the search, what it found, and the
+    exercise's figure from the student's code. Returns the search's Result."""
+    result = run(chapter, exercise, tests, build_dir, budget, indent=indent)
+    command = f"./workbook hint {chapter.number} {exercise.name}"
+    for line in lines(result, f"chapters/{chapter.name}/{exercise.file}", show, command):
+        say(indent + line)
+    png, why = picture(chapter, exercise, build_dir)
+    if png:
+        say(f"{indent}a picture of what your {exercise.name} does, beside the true solution: {png}")
+    elif why:
+        say(f"{indent}(no picture of your {exercise.name}: {why})")
+    return result
+
+
 def lines(result, display, show=False, command=""):
     """The feedback of a search, as lines to print."""
     if result.note and not result.repairs and "passes already" in result.note:
