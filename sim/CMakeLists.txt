@@ -20,12 +20,14 @@ wb_all_libraries(reference wb_sim_textbook_kernels)
 # are declared in fast_kernels.h; scene.cpp (names, scene, validation, energy), simulator.cpp
 # (the kernels' construction and descriptions; Simulator: the driver on them, with the state),
 # explicit_step.cpp, rk4_nystrom.cpp (the fused RK4 passes and their AVX variant),
-# implicit_step.cpp (assemble, factorise, solve; the solver trial, CG's fall-back),
-# newton_safeguard.cpp, spectrum.cpp (Lanczos); the implicit step's systems in
-# implicit_systems.h. The stable step bound is the driver's (wb/mode_stability.h).
+# implicit_step.cpp (assemble, factorise, solve: forwarded to the scene's solver path),
+# the solver paths, one class each (solver_paths.h: path_ldlt.cpp, path_cg.cpp, and
+# path_choice.cpp for the matrix factorised once and the automatic choice), newton_safeguard.cpp,
+# spectrum.cpp (Lanczos); the implicit step's systems in implicit_systems.h. The stable step
+# bound is the driver's (wb/mode_stability.h).
 add_library(wb_sim STATIC simulator.cpp scene.cpp explicit_step.cpp rk4_nystrom.cpp
-            implicit_step.cpp newton_safeguard.cpp spectrum.cpp sparse_system.cpp multigrid.cpp
-            adaptive.cpp)
+            implicit_step.cpp path_ldlt.cpp path_cg.cpp path_choice.cpp newton_safeguard.cpp
+            spectrum.cpp sparse_system.cpp multigrid.cpp adaptive.cpp)
 target_include_directories(wb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wb_sim PUBLIC wb_core PRIVATE ${wb_sim_textbook_kernels} wb_warnings)
 

@@ -16,8 +16,8 @@ void FastKernels::accel(const std::vector<Anchor>& anchors, const Eigen::VectorX
     a = mg3_;  // the force of gravity, m g, to which the springs' forces add
   else
     a.setZero();
-  if (imp_) {  // Skips::stiffness off: assemble K too, as code that always builds f and K does
-    imp_->cgs.assemble(springs_, setup_.hessian, setup_.dt * setup_.dt, q.data(), a.data());
+  if (stiffness_) {  // Skips::stiffness off: assemble K too, as code that always builds f and K does
+    stiffness_->assemble(springs_, setup_.hessian, setup_.dt * setup_.dt, q.data(), a.data());
   } else if (linear_) {
     add_linear_spring_forces(springs_, q.data(), a.data());
   } else {
@@ -80,7 +80,7 @@ void FastKernels::whole_step(const std::vector<Anchor>& anchors, Eigen::VectorXd
         // v + c h a_i, so the stage positions follow from q, v and the a_i directly. Without
         // the stiffness (Skips::stiffness on) and anchors this is rk4_nystrom_step, fused into
         // 4 passes.
-        if (!imp_ && anchors.empty()) return rk4_nystrom_step(q, v);
+        if (!stiffness_ && anchors.empty()) return rk4_nystrom_step(q, v);
         accel(anchors, q, v, a1_);
         qt_ = q + (h / 2) * v;
         accel(anchors, qt_, v, a2_);

@@ -1,19 +1,16 @@
 // Private to sim/: the linear systems of the implicit step (the unknowns' slots, the values
 // of A = (1 + dt alpha) M - dt^2 K written through indices found once, for LDL^T and for CG),
-// and FastKernels::Implicit, the implicit step's state. Included by the simulator's sources only.
+// which the solver paths (solver_paths.h) and the energy safeguard own.
 #pragma once
 
 #include "fast_kernels.h"
-#include "solver_trial.h"
 
 #include <Eigen/SparseCholesky>
 
-#include <optional>
 #include <utility>
 #include <vector>
 
-namespace wb::sim {
-namespace detail {
+namespace wb::sim::detail {
 
 // ---------------------------------------------------------------------------------------------
 // Slots: the unknowns of one solver, gather and scatter
@@ -56,6 +53,17 @@ struct Slots {
       }
     }
   }
+
+  // The step with a factorisation F of A in the slots' order: gather, x = A^-1 b, scatter.
+  template <typename Factorisation>
+  void solve(const Factorisation& F, const Eigen::VectorXd& m3, const Eigen::VectorXd& f,
+             Eigen::VectorXd& q, Eigen::VectorXd& v, double dt) {
+    gather(m3, v, f, dt);
+    x = F.solve(b);
+    scatter(q, v, dt);
+  }
+  // |b - A x| / |b|, given A x.
+  double relative_residual(const Eigen::VectorXd& Ax) const { return (b - Ax).norm() / b.norm(); }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -163,6 +171,18 @@ struct CgSystem : Slots {
   }
 };
 
+// The anchors: their forces into f, and their dt^2 k I into the diagonal block of each free
+// anchored vertex (its slot p in the system's unknowns).
+template <typename System>
+void add_anchors(const std::vector<Anchor>& anchors, const Eigen::VectorXd& q, Eigen::VectorXd& f,
+                 System& system, double dt2) {
+  add_anchor_forces(anchors, q, f);
+  for (const Anchor& a : anchors) {
+    const int p = system.u.slot_of_vertex[static_cast<std::size_t>(a.vertex)];
+    if (p >= 0) system.add_diagonal(p, dt2 * a.k);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // LDL^T on a pre-ordered upper triangle
 // ---------------------------------------------------------------------------------------------
@@ -178,36 +198,4 @@ class OrderedLDLT
   const Eigen::VectorXd& pivots() const { return m_diag; }
 };
 
-}  // namespace detail
-
-// ---------------------------------------------------------------------------------------------
-// The implicit step's state
-// ---------------------------------------------------------------------------------------------
-
-struct FastKernels::Implicit {
-  bool ldl_built = false, cg_built = false, generic = false;
-  detail::LdlSystem ldl;  // AMD-ordered slots, upper triangle: for LDL^T
-  detail::CgSystem cgs;   // natural slots, 3x3 blocks: for CG (and the K of explicit runs, skip off)
-  detail::OrderedLDLT ldlt;
-  PreconditionedCG cg;
-  bool constant = false;  // linear scene: A assembled and factorised once
-  bool constant_stale = false;  // anchored steps changed A: assemble and factorise it again
-  double residual = 0;    // CG's relative residual; -1: LDL^T's, computed on demand
-  std::optional<StepMatrixPivots> constant_pivots;  // the linear scene's A, factorised once
-  bool cg_preconditioned = true;  // this step's CG could be preconditioned
-  // The generic path (Skips::pattern off): LDL^T on the chapters' assembly (chapter 6's
-  // triplets, chapter 7's P) with a full SimplicialLDLT::compute (ordering, analysis,
-  // factorisation) every step; CG with its block pattern rebuilt every step.
-  detail::Slots natural;
-  Eigen::SparseMatrix<double> generic_M, generic_P;  // (1 + dt alpha) M and P, made once
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> generic_ldlt;
-  Eigen::SparseMatrix<double> generic_A;
-  // automatic: its choice (solver_trial.h), and CG with the other preconditioner
-  // (block-Jacobi or multigrid), one of its candidates
-  detail::SolverTrial trial;
-  PreconditionedCG cg_other;
-  bool uses_other_cg() const { return trial.candidate() == detail::SolverTrial::Candidate::cg_other; }
-  PreconditionedCG& active_cg() { return uses_other_cg() ? cg_other : cg; }
-};
-
-}  // namespace wb::sim
+}  // namespace wb::sim::detail

@@ -4,11 +4,11 @@
 // explicit_step.cpp, rk4_nystrom.cpp, implicit_step.cpp, newton_safeguard.cpp, spectrum.cpp;
 // the scene in scene.cpp.
 #include "wb/sim/simulator.h"
+#include "energy_safeguard.h"
 #include "fast_kernels.h"
 #include "implicit_systems.h"
+#include "solver_paths.h"
 
-#include "assembly.h"  // the generic path's M and P: chapters 6 and 7
-#include "pins.h"
 #include "wb/core.h"
 
 #include <algorithm>
@@ -37,7 +37,6 @@ FastKernels::FastKernels(Setup setup) : setup_(std::move(setup)) {
   m3_ = std::move(per.m), w3_ = std::move(per.w), g3_ = std::move(per.g);
   const int n = vertices();
   const Skips& skip = setup_.skips;
-  const Eigen::VectorXd q0 = flatten(setup_.mesh.X);
   mg3_ = m3_.cwiseProduct(g3_);
   gravity_term_ = !(skip.zero_gravity && setup_.g.isZero(0));
   damping_term_ = !(skip.zero_damping && setup_.damping == 0);
@@ -45,13 +44,16 @@ FastKernels::FastKernels(Setup setup) : setup_(std::move(setup)) {
   f_ = Eigen::VectorXd::Zero(3 * n);
 
   const bool implicit = !is_explicit(setup_.integrator);
+  const detail::PathScene scene{setup_, springs_, m3_, 1 + (implicit ? setup_.dt * setup_.damping : 0.0)};
   if (implicit && setup_.max_newton_iterations > 1) {
     if (setup_.solver != Solver::ldlt || !skip.pattern)
       throw std::invalid_argument("the energy safeguard (max_newton_iterations > 1) needs the LDLT "
                                   "solver with the pattern built once");
-    for (Eigen::VectorXd* x : {&q_old_, &v_old_, &du_, &xt_}) x->setZero(3 * n);
+    safeguard_ = std::make_unique<detail::EnergySafeguard>(scene, mg3_);
   }
-  if (!implicit) {
+  if (implicit) {
+    path_ = detail::solver_path(scene);
+  } else {
     for (Eigen::VectorXd* x : {&a1_, &qt_}) x->setZero(3 * n);
     if (setup_.integrator == Integrator::heun || setup_.integrator == Integrator::rk4) {
       a2_.setZero(3 * n);
@@ -59,63 +61,10 @@ FastKernels::FastKernels(Setup setup) : setup_(std::move(setup)) {
     }
     if (setup_.integrator == Integrator::rk4) a3_.setZero(3 * n), a4_.setZero(3 * n);
   }
-  if (implicit || !skip.stiffness) {
-    imp_ = std::make_unique<Implicit>();
-    Implicit& s = *imp_;
-    s.trial = detail::SolverTrial(implicit && setup_.solver == Solver::automatic);
-    const double mass_factor = 1 + (implicit ? setup_.dt * setup_.damping : 0.0);
-    // automatic also tries CG with the other preconditioner (block-Jacobi or multigrid)
-    const auto other = setup_.preconditioner == PreconditionedCG::Preconditioner::multigrid
-                           ? PreconditionedCG::Preconditioner::block_jacobi
-                           : PreconditionedCG::Preconditioner::multigrid;
-    solver_ = implicit ? (setup_.solver == Solver::automatic ? Solver::ldlt : setup_.solver)
-                       : Solver::cg;
-    if (implicit && !skip.pattern) {
-      s.generic = true;
-      s.natural.init_slots(natural_unknowns(n, setup_.pinned), setup_.mesh.m, mass_factor);
-      if (setup_.solver != Solver::cg) {  // LDL^T (automatic tries it): the chapters' M and P
-        s.generic_M = mass_factor * mass_matrix(setup_.mesh.m);
-        s.generic_P = selection_matrix(n, setup_.pinned);
-      }
-      if (setup_.solver != Solver::ldlt) {
-        s.cgs.init_slots(s.natural.u, setup_.mesh.m, mass_factor);
-        s.cg = PreconditionedCG(s.cgs.u.slots(), setup_.preconditioner);
-        if (setup_.solver == Solver::automatic) s.cg_other = PreconditionedCG(s.cgs.u.slots(), other);
-      }
-    } else {
-      const bool want_ldl = implicit && setup_.solver != Solver::cg;
-      const bool want_cg = !implicit || setup_.solver != Solver::ldlt;
-      if (want_ldl) {
-        s.ldl.init(springs_, amd_unknowns(n, setup_.pinned, springs_), setup_.mesh.m,
-                   mass_factor);
-        s.ldlt.analyzePattern(s.ldl.B.A);  // symbolic analysis, once
-        s.ldl_built = true;
-      }
-      if (want_cg) {
-        s.cgs.init(springs_, natural_unknowns(n, setup_.pinned), setup_.mesh.m, mass_factor);
-        s.cg = PreconditionedCG(s.cgs.u.slots(), setup_.preconditioner);
-        if (setup_.solver == Solver::automatic) s.cg_other = PreconditionedCG(s.cgs.u.slots(), other);
-        s.cg_built = true;
-      }
-      if (implicit && linear_ && skip.constant_matrix) {
-        // K is constant (zero rest lengths: every spring's H = k I), so A is too: assemble
-        // and factorise it once; each step then only computes f and solves.
-        const double dt2 = setup_.dt * setup_.dt;
-        if (s.ldl_built) {
-          s.ldl.assemble(springs_, setup_.hessian, dt2, q0.data(), f_.data());
-          s.ldlt.refactorise(s.ldl.B.A);  // checked by the driver before the first step
-          s.constant_pivots = step_matrix_pivots(s.ldlt.pivots(), s.ldlt.info() == Eigen::Success);
-        }
-        if (s.cg_built) {
-          s.cgs.assemble(springs_, setup_.hessian, dt2, q0.data(), f_.data());
-          s.cg.set_preconditioner(s.cgs.B);
-          if (setup_.solver == Solver::automatic) s.cg_other.set_preconditioner(s.cgs.B);
-        }
-        s.constant = true;
-      }
-    }
+  if (!implicit && !skip.stiffness) {  // K assembled as code that always builds f and K does
+    stiffness_ = std::make_unique<detail::CgSystem>();
+    stiffness_->init(springs_, natural_unknowns(n, setup_.pinned), setup_.mesh.m, 1.0);
   }
-  f_.setZero();
 }
 
 void FastKernels::accept_anchors(const std::vector<Anchor>& anchors) const {
@@ -185,36 +134,20 @@ double Simulator::last_residual() const { return fast_->last_residual(); }
 // Descriptions
 // ---------------------------------------------------------------------------------------------
 
-std::string FastKernels::solver_description() const {
-  if (!imp_ || is_explicit(setup_.integrator)) return "none";
-  if (solver_ == Solver::ldlt) return "LDLT";
-  using P = PreconditionedCG::Preconditioner;
-  P p = setup_.preconditioner;
-  if (imp_->uses_other_cg()) p = p == P::multigrid ? P::block_jacobi : P::multigrid;
-  return p == P::multigrid ? "CG, multigrid" : p == P::block_jacobi ? "CG, block-Jacobi" : "CG, Jacobi";
-}
+Solver FastKernels::solver_in_use() const { return path_ ? path_->solver() : Solver::cg; }
 
-double FastKernels::last_residual() const {
-  if (!imp_) return 0;
-  const Implicit& s = *imp_;
-  if (s.residual >= 0) return s.residual;
-  if (s.generic) {
-    const Eigen::VectorXd r = s.natural.b - s.generic_A * s.natural.x;
-    return r.norm() / s.natural.b.norm();
-  }
-  const Eigen::VectorXd r = s.ldl.b - s.ldl.B.A.selfadjointView<Eigen::Upper>() * s.ldl.x;
-  return r.norm() / s.ldl.b.norm();
-}
+std::string FastKernels::solver_description() const { return path_ ? path_->name() : "none"; }
+
+double FastKernels::last_residual() const { return path_ ? path_->residual() : 0; }
 
 std::string FastKernels::stages() const {
   std::ostringstream out;
-  const Skips& skip = setup_.skips;
   const bool implicit = !is_explicit(setup_.integrator);
   out << name(setup_.integrator) << ", " << vertices() << " vertices, " << springs_.size()
       << " springs, " << setup_.pinned.size() << " pinned\n";
   if (!implicit)
-    out << (imp_ ? "forces and stiffness K assembled (stiffness skip off)\n"
-                 : "forces only: no stiffness assembly (explicit integrator)\n");
+    out << (stiffness_ ? "forces and stiffness K assembled (stiffness skip off)\n"
+                       : "forces only: no stiffness assembly (explicit integrator)\n");
   if (linear_) out << "linear springs (rest length 0): forces without square roots\n";
   out << (gravity_term_ ? "gravity term\n" : "no gravity term (g = 0)\n");
   out << (damping_term_ ? "damping term\n" : "no damping term (alpha = 0)\n");
@@ -224,20 +157,13 @@ std::string FastKernels::stages() const {
   if (implicit) {
     out << "Hessian: " << (setup_.hessian == Hessian::exact ? "exact" : "projected (1 - l0/l >= 0)")
         << "\n";
-    if (imp_->generic)
-      out << "pattern rebuilt every step (triplets, ordering, analysis: pattern skip off)\n";
-    else
-      out << "pattern and symbolic analysis built once; values refilled through indices\n";
-    if (imp_->constant) out << "constant matrix: factorised once\n";
+    path_->describe(out);
     if (setup_.max_newton_iterations > 1)
       out << "energy safeguard: up to " << setup_.max_newton_iterations - 1
           << " more Newton iterations when a step raises the energy\n";
     out << "solver: " << name(setup_.solver);
-    if (setup_.solver == Solver::automatic && !imp_->trial.running()) out << " (chose " << solver_description() << ")";
+    if (setup_.solver == Solver::automatic && !path_->choosing()) out << " (chose " << path_->name() << ")";
     out << "\n";
-    if (imp_->cg_built && !imp_->generic)
-      out << (imp_->cgs.u.identity() && skip.reduction ? "CG: no reduction (nothing pinned)\n"
-                                                        : "CG: reduced to the free vertices\n");
   }
   return out.str();
 }
