@@ -16,7 +16,8 @@
 #include "runge_kutta.h"
 #include "spring_1d.h"
 #include "wb/sim/oscillator.h"
-#include "wb/sim/stability.h"
+#include "wb/mode_stability.h"
+#include "wb/sim/simulator.h"
 #include "wb/step_check.h"
 
 #include <cmath>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
     const double theories[] = {2.0, 2 * std::sqrt(2.0)};
     for (int i = 0; i < 2; ++i) {
       const wb::Step step = bounded[i].second;
-      const double z = sim::bisect_largest_stable([&](double x) { return stable_run(step, x); }, 1.0, 4.0, 1e-6);
+      const double z = wb::bisect_largest_stable([&](double x) { return stable_run(step, x); }, 1.0, 4.0, 1e-6);
       t.add({bounded[i].first, num(z, 6), num(theories[i], 6), num(z / theories[i], 6)});
       csv << bounded[i].first << z << theories[i];
       csv.end_row();
@@ -144,7 +145,7 @@ int main(int argc, char** argv) {
           continue;
         }
         const double theory = probe.stable_dt_bound();
-        const double measured = sim::bisect_largest_stable(stable, 0.5 * theory, 1.5 * theory, 1e-4);
+        const double measured = wb::bisect_largest_stable(stable, 0.5 * theory, 1.5 * theory, 1e-4);
         csv << sim::name(I) << k << omega << theory << measured << measured / theory;
         csv.end_row();
         t.add({sim::name(I), num(k, 1), num(omega), num(theory), num(measured), num(measured / theory, 4)});

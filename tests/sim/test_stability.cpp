@@ -12,7 +12,7 @@
 #include "spring_1d.h"
 #include "wb/sim/oscillator.h"
 #include "wb/sim/simulator.h"
-#include "wb/sim/stability.h"
+#include "wb/mode_stability.h"
 
 #include <gtest/gtest.h>
 
@@ -44,17 +44,17 @@ TEST(Stability, SymplecticEulerIsStableUpToZEquals2) {
   const auto stable = [](double z) { return stable_run(wb::symplectic_euler_step, "symplectic Euler", z); };
   ASSERT_TRUE(stable(1.0));
   ASSERT_FALSE(stable(4.0));
-  const double z = sim::bisect_largest_stable(stable, 1.0, 4.0, 1e-5);
+  const double z = wb::bisect_largest_stable(stable, 1.0, 4.0, 1e-5);
   RecordProperty("measured_z", std::to_string(z));
   EXPECT_NEAR(z / 2.0, 1.0, 0.005) << "largest stable h w of symplectic Euler, theory 2";
 }
 
 TEST(Stability, BisectionRefusesABracketThatMissesTheLimit) {
   const auto stable = [](double z) { return z <= 2.0; };
-  EXPECT_NEAR(sim::bisect_largest_stable(stable, 1.0, 4.0, 1e-9), 2.0, 1e-8);
-  EXPECT_THROW(sim::bisect_largest_stable(stable, 2.5, 4.0, 1e-6), std::invalid_argument)
+  EXPECT_NEAR(wb::bisect_largest_stable(stable, 1.0, 4.0, 1e-9), 2.0, 1e-8);
+  EXPECT_THROW(wb::bisect_largest_stable(stable, 2.5, 4.0, 1e-6), std::invalid_argument)
       << "unstable at both ends: the answer is not in [2.5, 4]";
-  EXPECT_THROW(sim::bisect_largest_stable(stable, 0.5, 1.5, 1e-6), std::invalid_argument)
+  EXPECT_THROW(wb::bisect_largest_stable(stable, 0.5, 1.5, 1e-6), std::invalid_argument)
       << "stable at both ends: the answer is not in [0.5, 1.5]";
 }
 
@@ -62,7 +62,7 @@ TEST(Stability, Rk4IsStableUpToZEquals2Sqrt2) {
   const auto stable = [](double z) { return stable_run(wb::rk4_step, "RK4", z); };
   ASSERT_TRUE(stable(1.0));
   ASSERT_FALSE(stable(4.0));
-  const double z = sim::bisect_largest_stable(stable, 1.0, 4.0, 1e-5);
+  const double z = wb::bisect_largest_stable(stable, 1.0, 4.0, 1e-5);
   RecordProperty("measured_z", std::to_string(z));
   EXPECT_NEAR(z / (2 * std::sqrt(2.0)), 1.0, 0.005) << "largest stable h w of RK4, theory 2 sqrt 2";
 }
@@ -224,7 +224,7 @@ TEST(Stability, LargestStableStepOfAChainMatchesTheLinearTheory) {
       };
       ASSERT_TRUE(stable(0.5 * theory));
       ASSERT_FALSE(stable(1.5 * theory));
-      const double measured = sim::bisect_largest_stable(stable, 0.5 * theory, 1.5 * theory, 1e-3);
+      const double measured = wb::bisect_largest_stable(stable, 0.5 * theory, 1.5 * theory, 1e-3);
       EXPECT_NEAR(measured / theory, 1.0, 0.03) << sim::name(I) << ", k = " << k;
     }
   }
