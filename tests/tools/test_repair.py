@@ -15,7 +15,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 from workbook import common, diagnosis, runner  # noqa: E402
-from workbook.repair import batch, feedback, sanitized, search  # noqa: E402
+from workbook.repair import batch, edits, feedback, sanitized, search, source  # noqa: E402
 
 BUILD = Path(sys.argv.pop(1) if len(sys.argv) > 1 else ROOT / "build").resolve()
 CASES = ROOT / "tests" / "tools" / "repairs"
@@ -86,6 +86,30 @@ class RepairSearch(unittest.TestCase):
 
     def test_a_loop_bound(self):
         self.check("assemble_forces.last_spring_left_out", "06", 12, ["loop's bound"])
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class WholeValue(unittest.TestCase):
+    """A repair that changes a variable as a whole where it is used (-grad at `return grad;`)
+    is right, but the slip is where the variable is computed: the feedback names that line."""
+
+    def test_the_line_that_computes_it_is_named(self):
+        if not built(BUILD, "05"):
+            self.skipTest("chapter 05 is not in this build")
+        case = "spring_gradient.halves_swapped"
+        ch = chapter_of("05")
+        command = batch.compile_command(BUILD, (ROOT / "solutions" / ch.name /
+                                                "spring_gradient.cpp").resolve())["command"]
+        src = source.Source(CASES / f"{case}.cpp", source.compile_flags(command))
+        use = src.text.index("return grad;") + len("return ")
+        negated = edits.Edit(use, use + len("grad"), "-grad", "sign_missing", "the sign of this term",
+                             1, "grad")
+        computed = search.whole_values(src, [negated])
+        self.assertEqual(computed, {"grad": (10,)}, "grad is given its value at line 10 only")
+        result = search.Result([search.Repair((negated,), (11,), computed)], 1, 1, 1.0, set(), "", src)
+        text = "\n".join(feedback.lines(result, f"tests/tools/repairs/{case}.cpp"))
+        self.assertIn("grad is computed at line 10: the slip is likely there", text)
+        print("\n" + text)
 
 
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")

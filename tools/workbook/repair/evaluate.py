@@ -53,7 +53,7 @@ def leave_one_out(chapter, build_dir, mutants, budget=60.0, extra_rules=None):
         result = search.search(target, budget=budget, quiet=True)
         changed = mutated_lines(path.read_text(), ref.read_text())
         best = result.repairs[0] if result.repairs else None
-        hit = best is not None and bool(set(best.lines) & changed)
+        hit = best is not None and bool(set(best.lines).union(*best.computed.values()) & changed)
         row = out.setdefault(exercise, {"mutants": 0, "hits": 0, "seconds": [], "details": []})
         row["mutants"] += 1
         row["hits"] += hit

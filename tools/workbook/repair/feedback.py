@@ -86,6 +86,12 @@ def describe(src, repair, display, show):
         out.append(f"         {text.rstrip()}")
         out.append(f"         {' ' * col}{'^' * width}")
         out.append(f"  what:  {e.kind}")
+        name = src.text[e.start:e.end]
+        if name in repair.computed:
+            at = repair.computed[name]
+            out.append(f"  note:  this changes {name} as a whole, after it is computed; {name} is "
+                       f"computed at line{'s' if len(at) > 1 else ''} "
+                       f"{', '.join(map(str, at))}: the slip is likely there")
         if show:
             first = src.text.rfind("\n", 0, e.start) + 1
             last = src.text.find("\n", max(e.end - 1, e.start))

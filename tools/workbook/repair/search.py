@@ -4,6 +4,7 @@ public test of that exercise pass. Single edits first, then pairs; the smallest 
     found = search(Target(...), budget=60)   # a Result: .repairs (best first), .tried, .seconds
 """
 import itertools
+import re
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -33,6 +34,7 @@ class Target:
 class Repair:
     edits: tuple
     lines: tuple
+    computed: dict = field(default_factory=dict)   # {variable: lines}: see whole_values
 
     @property
     def size(self):
@@ -128,9 +130,26 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
 
 
 def finish(src, repairs, state, start, baseline, note):
-    found = [Repair(r, tuple(sorted({src.line_of(e.start) for e in r}))) for r in repairs]
+    found = [Repair(r, tuple(sorted({src.line_of(e.start) for e in r})), whole_values(src, r))
+             for r in repairs]
     found.sort(key=Repair.rank)
     return Result(found, state["tried"], state["total"], time.monotonic() - start, baseline, note, src)
+
+
+def whole_values(src, edits):
+    """{variable: the lines that compute it} for each edit that changes a local variable as a
+    whole where it is used (g -> -g, g -> g / l at `return g;`): such a repair is right, but the
+    slip is where the variable is computed, which the feedback then names too."""
+    out = {}
+    for e in edits:
+        name = src.text[e.start:e.end]
+        if re.fullmatch(r"[A-Za-z_]\w*", name) and e.text != name and \
+                re.search(rf"\b{name}\b", e.text):
+            f = src.function_at(e.start)
+            lines = src.written_at(f, name, e.start) if f else set()
+            if lines:
+                out[name] = tuple(sorted(lines))
+    return out
 
 
 def chunks(items, n):

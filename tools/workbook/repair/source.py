@@ -109,6 +109,39 @@ class Source:
                 return t
         return None
 
+    def function_at(self, offset):
+        return next((f for f in self.functions if f.start <= offset < f.end), None)
+
+    STATEMENT_PARENTS = ("COMPOUND_STMT", "FOR_STMT", "IF_STMT", "WHILE_STMT", "CXX_FOR_RANGE_STMT")
+    WRITES = ("=", "+=", "-=", "*=", "/=", "<<", ".", "[", "(", "++", "--")
+
+    def written_at(self, function, name, before, follow=True):
+        """The lines of `function`, before offset `before`, that give the local variable `name`
+        its value: its declaration, the statements that begin with it (name = ..., name +=,
+        name << ..., name.segment(...) += ..., name.setFromTriplets(...)) and, once (follow),
+        those of the locals such a method call reads (t in K.setFromTriplets(t.begin(), ...))."""
+        local = {n.spelling for n in self.nodes if n.function is function and n.kind == "VAR_DECL"}
+        if name not in local:
+            return set()
+        lines, read = set(), set()
+        for n in self.nodes:
+            if n.function is not function or n.start >= before:
+                continue
+            if n.kind == "VAR_DECL" and n.spelling == name:
+                after = [t[2] for t in self.tokens_in(n.start, n.end) if t[0] >= n.cursor.location.offset]
+                if "=" in after or "{" in after:   # a value given, not only a size (K(3n, 3n))
+                    lines.add(self.line_of(n.start))
+            elif n.parent is not None and n.parent.kind in self.STATEMENT_PARENTS and \
+                    n.kind not in self.STATEMENT_PARENTS + ("DECL_STMT",) and n.end <= before:
+                toks = self.tokens_in(n.start, n.end)
+                if len(toks) > 1 and toks[0][2] == name and toks[1][2] in self.WRITES:
+                    lines.add(self.line_of(n.start))
+                    if toks[1][2] == "." and follow:
+                        read |= {t[2] for t in toks[2:] if t[3] == "IDENTIFIER" and t[2] in local}
+        for other in read - {name}:
+            lines |= self.written_at(function, other, before, follow=False)
+        return lines
+
     def in_main(self, cursor):
         f = cursor.location.file
         return f is not None and f.name == self.path
