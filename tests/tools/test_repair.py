@@ -112,6 +112,40 @@ class WholeValue(unittest.TestCase):
         print("\n" + text)
 
 
+def parsed(path, chapter, exercise):
+    command = batch.compile_command(BUILD, (ROOT / "solutions" / chapter.name /
+                                            exercise.file).resolve())["command"]
+    return source.Source(path, source.compile_flags(command))
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class UnusedParameter(unittest.TestCase):
+    """A parameter the student's function never reads is named when no repair is found; the
+    reference reads every parameter but those exercises.json lets it ignore."""
+
+    def test_an_unread_parameter_is_named(self):
+        if not built(BUILD, "05"):
+            self.skipTest("chapter 05 is not in this build")
+        ch = chapter_of("05")
+        e = ch.exercise("spring_potential_energy")
+        src = parsed(CASES / "spring_potential_energy.rest_length_ignored.cpp", ch, e)
+        notes = feedback.unused(src, e)
+        self.assertEqual(len(notes), 1, notes)
+        self.assertIn("never reads its parameter l0 (double, line 7)", notes[0])
+        print("\n" + notes[0])
+
+    def test_the_reference_reads_what_it_needs(self):
+        for ch in common.chapters():
+            if not built(BUILD, ch.number):
+                continue
+            for e in ch.exercises:
+                path = ROOT / "solutions" / ch.name / e.file
+                if path.is_file():
+                    self.assertEqual(feedback.unused(parsed(path, ch, e), e), [],
+                                     f"{ch.name}/{e.file}: a parameter the reference ignores "
+                                     "belongs in exercises.json's may_ignore")
+
+
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
 class FloatPrecision(unittest.TestCase):
     def test_a_float_computation_is_named(self):

@@ -30,6 +30,7 @@ class Exercise:
     optional: bool = False   # a bonus exercise: graded, but never "the next one to do"
     repair_rules: list = field(default_factory=list)   # the repair search's rules of its own
     figure: str = ""         # the figure drawn from this exercise (figures --list), if any
+    may_ignore: list = field(default_factory=list)   # parameters a right answer needs not read
 
 
 @dataclass
@@ -63,7 +64,7 @@ def chapters(root=ROOT):
             raise WorkbookError(f"{data_file} is not valid JSON: {e}")
         exercises = [Exercise(x["name"], x["file"], x.get("equation", ""), x.get("hints", []),
                               bool(x.get("optional", False)), x.get("repair_rules", []),
-                              x.get("figure", ""))
+                              x.get("figure", ""), x.get("may_ignore", []))
                      for x in data.get("exercises", [])]
         found.append(Chapter(folder.name, data.get("title", folder.name), exercises))
     return found

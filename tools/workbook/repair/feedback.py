@@ -34,6 +34,9 @@ def explain(chapter, exercise, tests, build_dir, show=False, budget=BUDGET, inde
     command = f"./workbook hint {chapter.number} {exercise.name}"
     for line in lines(result, f"chapters/{chapter.name}/{exercise.file}", show, command):
         say(indent + line)
+    if not result.repairs:
+        for line in unused(result.src, exercise):
+            say(indent + line)
     png, why = picture(chapter, exercise, build_dir)
     if png:
         say(f"{indent}a picture of what your {exercise.name} does, beside the true solution: {png}")
@@ -69,6 +72,21 @@ def lines(result, display, show=False, command=""):
         out += describe(src, other, display, show)
     if not show and command:
         out.append(f"to see the changed line: {command} --show")
+    return out
+
+
+def unused(src, exercise):
+    """A line for each parameter of the exercise that the student's function never reads and a
+    right answer needs (exercises.json's may_ignore lists the others; workspaces are scratch)."""
+    out = []
+    for f in (src.functions if src else []):
+        if f.name != exercise.name or not f.header_declared:
+            continue
+        for name, type_, line in src.unused_parameters(f):
+            if name not in exercise.may_ignore and "Workspace" not in type_:
+                out.append(f"note: your {exercise.name} never reads its parameter {name} "
+                           f"({type_}, line {line}), which the answer needs: is a term with "
+                           f"{name} missing, or another variable used in its place?")
     return out
 
 

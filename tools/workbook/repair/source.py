@@ -66,6 +66,7 @@ class Function:
     param_spellings: list
     arguments: list = field(default_factory=list)   # the PARM_DECL cursors
     namespace: str = ""                              # "wb" (where the definition is)
+    contract_names: list = field(default_factory=list)   # the parameters' names in the header
 
 
 class Source:
@@ -142,6 +143,19 @@ class Source:
             lines |= self.written_at(function, other, before, follow=False)
         return lines
 
+    def unused_parameters(self, function):
+        """[(contract name, type, line)] of the parameters the function never reads (unnamed
+        ones included); the contract name is the header's (the student may rename)."""
+        used = {n.spelling for n in self.nodes if n.function is function and n.kind == "DECL_REF_EXPR"}
+        out = []
+        for i, (name, _) in enumerate(function.params):
+            if not name or name not in used:
+                names = function.contract_names
+                a = function.arguments[i]
+                out.append((names[i] if i < len(names) and names[i] else name or f"#{i + 1}",
+                            a.type.spelling, self.line_of(a.extent.start.offset)))
+        return out
+
     def in_main(self, cursor):
         f = cursor.location.file
         return f is not None and f.name == self.path
@@ -182,7 +196,8 @@ class Source:
         f = Function(c.spelling, c.extent.start.offset, c.extent.end.offset, None, params,
                      header_declared, qualified, name_tok[0] if name_tok else c.location.offset,
                      c.result_type.spelling, [a.type.spelling for a in c.get_arguments()],
-                     list(c.get_arguments()), namespace_of(c))
+                     list(c.get_arguments()), namespace_of(c),
+                     [a.spelling for a in canon.get_arguments()] if header_declared else [])
         if not header_declared:
             self.file_scope.setdefault(c.spelling, []).append(f.name_offset)
         f.body = self._node(body, None, f)
