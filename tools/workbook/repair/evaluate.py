@@ -3,7 +3,9 @@
 
 - leave_one_out: each catalogued mutant is treated as a student's file the search has never
   seen (the search reads no catalogue): a hit when its best repair makes every public test of
-  the exercise pass by an edit on a line the mutant changed (diffed against the reference).
+  the exercise pass by an edit on a line the mutant changed (diffed against the reference), or
+  names such a line as the one that computes what the edit changes. A mutant that passes every
+  public test has nothing to repair: it is listed (pass_public), not counted.
 - mutation_score: every edit the rules make to the reference is a generated mutant; killed
   when a public test fails on it. A survivor that observes exactly the reference's numbers on
   every check of the public tests is counted equivalent (differential testing on the tests'
@@ -54,7 +56,12 @@ def leave_one_out(chapter, build_dir, mutants, budget=60.0, extra_rules=None):
         changed = mutated_lines(path.read_text(), ref.read_text())
         best = result.repairs[0] if result.repairs else None
         hit = best is not None and bool(set(best.lines).union(*best.computed.values()) & changed)
-        row = out.setdefault(exercise, {"mutants": 0, "hits": 0, "seconds": [], "details": []})
+        row = out.setdefault(exercise, {"mutants": 0, "hits": 0, "seconds": [], "details": [],
+                                        "pass_public": []})
+        if result.note.startswith("every test of the exercise passes"):
+            row["pass_public"].append(path.stem)   # nothing to repair: a gap of the public tests
+            say(f"    {path.stem:<58} passes every public test (a gap, not a search)")
+            continue
         row["mutants"] += 1
         row["hits"] += hit
         row["seconds"].append(round(result.seconds, 1))
@@ -66,9 +73,9 @@ def leave_one_out(chapter, build_dir, mutants, budget=60.0, extra_rules=None):
         say(f"    {path.stem:<58} {'hit ' if hit else 'miss'} {result.seconds:5.1f} s  "
             f"{describe(result.src, best) if best else 'no repair found'}")
     for row in out.values():
-        row["rate"] = row["hits"] / row["mutants"]
-        row["median_s"] = statistics.median(row["seconds"])
-        row["worst_s"] = max(row["seconds"])
+        row["rate"] = row["hits"] / row["mutants"] if row["mutants"] else None
+        row["median_s"] = statistics.median(row["seconds"]) if row["seconds"] else None
+        row["worst_s"] = max(row["seconds"]) if row["seconds"] else None
         del row["seconds"]
     return out
 
