@@ -389,12 +389,15 @@ def gen_insert_variable_factor(ctx, rule):
 
 def gen_wrap(ctx, rule):
     """An exercise's own rule: each term position matching `type` (a regex) wrapped in each of
-    `templates` ({} is the term)."""
+    `templates` ({} is the term; {index}, each subscript the term reads elements with: the i of
+    dt * f[i])."""
     want = re.compile(rule.get("type", "."))
     for n in term_positions(ctx):
         if want.search(n.type):
+            indices = sorted(set(re.findall(r"\[\s*(\w+)\s*\]", ctx.text(n))))
             for t in rule["templates"]:
-                yield n.start, n.end, t.replace("{}", simple(ctx, n))
+                for i in (indices if "{index}" in t else [None]):
+                    yield n.start, n.end, t.replace("{index}", i or "").replace("{}", simple(ctx, n))
 
 
 def gen_drop_operand(ctx, rule):
