@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Tests of the feedback that points at the student's line (tools/workbook/repair/), on small
 wrong solutions written for these tests (tests/tools/repairs/: none is a catalogued mutant):
-the repair search names the line and the kind of a sign, an index and a loop-bound slip; a
+the repair search names the line and the kind of a sign, an index, a loop-bound slip and a
+coordinate left out of a sum; a
 float computation is named as such; a loop that runs past the end is named with its line by
 the sanitizer build; check's layout (one diagnosis, one crash sentence). Run by ctest
 (tools.repair) with the build folder: python3 test_repair.py BUILD_DIR."""
@@ -86,6 +87,9 @@ class RepairSearch(unittest.TestCase):
 
     def test_a_loop_bound(self):
         self.check("assemble_forces.last_spring_left_out", "06", 12, ["loop's bound"])
+
+    def test_a_coordinate_left_out(self):
+        self.check("particle_kinetic_energy.without_vz", "05", 8, ["coordinate left out"])
 
 
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")

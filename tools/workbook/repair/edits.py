@@ -400,6 +400,53 @@ def gen_wrap(ctx, rule):
                     yield n.start, n.end, t.replace("{index}", i or "").replace("{}", simple(ctx, n))
 
 
+def gen_drop_abs(ctx, rule):
+    """std::abs(e) / fabs(e) -> e and -(e): an absolute value that hides a sign."""
+    for n in ctx.exprs():
+        if n.kind == "CALL_EXPR" and n.spelling in ("abs", "fabs") and len(call_arguments(ctx, n)) == 1:
+            arg = simple(ctx, inner(call_arguments(ctx, n)[0]))
+            yield n.start, n.end, arg
+            yield n.start, n.end, f"-{arg}"
+
+
+COORDINATE = re.compile(r"(?<=\[)\s*([0-2])\s*(?=\])|(?<=\()\s*([0-2])\s*(?=\))|(?<=\.)([xyz])(?=\(\))")
+
+
+def gen_missing_coordinate(ctx, rule):
+    """A sum over coordinates that leaves one out (dx[0] * dx[0] + dx[1] * dx[1], a.x() * b.x()
+    + a.y() * b.y()): the missing term added, made of the others with its coordinate."""
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if not p or p[0] != "+" or len(p[3]) != 2:
+            continue
+        parent = operator_parts(ctx, n.parent) if n.parent is not None else None
+        if parent and parent[0] == "+":
+            continue   # the sum's top node only
+        terms, todo = [], [n]
+        while todo:
+            m = inner(todo.pop())
+            q = operator_parts(ctx, m)
+            if q and q[0] == "+" and len(q[3]) == 2:
+                todo += reversed(q[3])
+            else:
+                terms.append(ctx.text(m))
+        shapes, used = set(), []
+        for t in terms:
+            found = {next(g for g in c.groups() if g) for c in COORDINATE.finditer(t)}
+            if len(found) != 1:
+                break
+            shapes.add(COORDINATE.sub("{}", t))
+            used.append(found.pop())
+        else:
+            if len(shapes) != 1 or len(set(used)) != len(used):
+                continue
+            axes = "xyz" if used[0] in "xyz" else "012"
+            shape = shapes.pop()
+            for c in axes:
+                if c not in used and set(used) <= set(axes):
+                    yield n.start, n.end, ctx.text(n) + " + " + shape.replace("{}", c)
+
+
 def gen_drop_operand(ctx, rule):
     """a op b -> a, and -> b too when op is the first of `ops` (+ or *, which commute): a
     term or a factor too many."""
@@ -672,7 +719,8 @@ GENERATORS = {
     "swap_arguments": gen_swap_arguments, "literal": gen_literal,
     "integer_division": gen_integer_division, "integer_type": gen_integer_type,
     "insert_factor": gen_insert_factor, "insert_variable_factor": gen_insert_variable_factor,
-    "drop_operand": gen_drop_operand, "wrap": gen_wrap,
+    "drop_operand": gen_drop_operand, "wrap": gen_wrap, "drop_abs": gen_drop_abs,
+    "missing_coordinate": gen_missing_coordinate,
     "swap_variable": gen_swap_variable, "loop_bound": gen_loop_bound,
     "index_stride": gen_index_stride, "swap_method": gen_swap_method,
     "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
