@@ -116,6 +116,57 @@ class WholeValue(unittest.TestCase):
         print("\n" + text)
 
 
+RULE_CASES = [   # (chapter, exercise, a wrong body of our own, the rule, the repaired text)
+    ("01", "exact_solution", """#include "spring_1d.h"
+#include <cmath>
+namespace wb {
+State1D exact_solution(const Spring1D& s, const State1D& y0, double t) {
+  const double omega = std::sqrt(s.k / s.m);
+  const double amplitude = std::hypot(y0.q, y0.v / omega);
+  const double phase = std::atan(y0.v / omega / y0.q);
+  return {amplitude * std::cos(omega * t - phase), -amplitude * omega * std::sin(omega * t - phase)};
+}
+}  // namespace wb
+""", "quadrant_lost", "std::atan2(y0.v / omega, y0.q)"),
+    ("07", "pinned_positions", """#include "pins.h"
+namespace wb {
+VectorXd pinned_positions(const VectorXd& q, const Eigen::SparseMatrix<double>& P) {
+  const VectorXd free_part = P.transpose() * (P * q);
+  return free_part;
+}
+}  // namespace wb
+""", "complement_kept", "q - (P.transpose() * (P * q))"),
+    ("05", "gravity_potential_energy", """#include "springs_3d.h"
+#include <cmath>
+namespace wb {
+double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g) {
+  return m * std::fabs(g.dot(x));
+}
+}  // namespace wb
+""", "abs_hides_the_sign", "-(g.dot(x))"),
+]
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class Rules(unittest.TestCase):
+    """The error model's rules for an angle's quadrant, a projection's other part and an
+    absolute value, on wrong bodies of our own: each makes the edit that repairs it."""
+
+    def test_each_rule_makes_its_repair(self):
+        for chapter, exercise, text, rule, repaired in RULE_CASES:
+            if not built(BUILD, chapter):
+                continue
+            ch = chapter_of(chapter)
+            e = ch.exercise(exercise)
+            with tempfile.TemporaryDirectory(prefix="wb-rule-test-") as tmp:
+                path = Path(tmp) / e.file
+                path.write_text(text)
+                src = parsed(path, ch, e)
+                made = [x.text for x in edits.generate(src, edits.rules(e.repair_rules))
+                        if x.rule == rule]
+            self.assertIn(repaired, made, f"{exercise}: the edits of {rule} were {made}")
+
+
 def parsed(path, chapter, exercise):
     command = batch.compile_command(BUILD, (ROOT / "solutions" / chapter.name /
                                             exercise.file).resolve())["command"]

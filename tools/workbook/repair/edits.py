@@ -409,6 +409,36 @@ def gen_drop_abs(ctx, rule):
             yield n.start, n.end, f"-{arg}"
 
 
+def gen_atan2(ctx, rule):
+    """std::atan(y / x) -> std::atan2(y, x): an angle that loses its quadrant (atan's range is
+    half a turn)."""
+    for n in ctx.exprs():
+        if n.kind == "CALL_EXPR" and n.spelling == "atan" and len(call_arguments(ctx, n)) == 1:
+            arg = inner(call_arguments(ctx, n)[0])
+            while arg.kind == "PAREN_EXPR" and len(arg.children) == 1:
+                arg = inner(arg.children[0])
+            p = operator_parts(ctx, arg)
+            if p and p[0] == "/" and len(p[3]) == 2:
+                y, x = (ctx.text(inner(c)) for c in p[3])
+                name = ctx.text(n)[:ctx.text(n).find("(")].strip()
+                yield n.start, n.end, f"{name}2({y}, {x})"
+
+
+def gen_complement(ctx, rule):
+    """E -> x - E for a vector E computed from x itself (P^T P q -> q - P^T P q): the part of x
+    that a projection leaves out, where the code kept the other part."""
+    want = re.compile(rule["type"])
+    for f in ctx.functions:
+        vectors = [t for type_, vs in variables(ctx, f).items() if want.search(type_) for t, _ in vs]
+        for n in term_positions(ctx):
+            if n.function is not f or not want.search(n.type):
+                continue
+            text = ctx.text(n).strip()
+            for x in vectors:
+                if x != text and re.search(rf"(?<![\w.]){re.escape(x)}\b", text):
+                    yield n.start, n.end, f"{x} - {simple(ctx, n)}"
+
+
 COORDINATE = re.compile(r"(?<=\[)\s*([0-2])\s*(?=\])|(?<=\()\s*([0-2])\s*(?=\))|(?<=\.)([xyz])(?=\(\))")
 
 
@@ -720,7 +750,7 @@ GENERATORS = {
     "integer_division": gen_integer_division, "integer_type": gen_integer_type,
     "insert_factor": gen_insert_factor, "insert_variable_factor": gen_insert_variable_factor,
     "drop_operand": gen_drop_operand, "wrap": gen_wrap, "drop_abs": gen_drop_abs,
-    "missing_coordinate": gen_missing_coordinate,
+    "missing_coordinate": gen_missing_coordinate, "atan2": gen_atan2, "complement": gen_complement,
     "swap_variable": gen_swap_variable, "loop_bound": gen_loop_bound,
     "index_stride": gen_index_stride, "swap_method": gen_swap_method,
     "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
