@@ -188,6 +188,10 @@ def term_positions(ctx):
         elif n.kind == "INIT_LIST_EXPR":
             for x in n.children:
                 add(x)
+        elif n.spelling == "operator," and not (outer(n).parent is not None and
+                                                outer(n).parent.spelling == "operator,"):
+            for x in comma_items(ctx, n) or []:   # Eigen's A << a, b, c
+                add(x)
     for n in ctx.nodes:
         if n.kind == "RETURN_STMT" and n.children:
             add(n.children[0])
