@@ -57,7 +57,7 @@ Run adaptive(const SceneFile& file, Progress& progress) {
 
 Run simulate(const SceneFile& file, Progress& progress) {
   if (file.adaptive()) return adaptive(file, progress);
-  if (file.scene().integrator == Integrator::backward_euler) return simulate_textbook(file, progress);
+  if (file.fixed_step_integrator() == Integrator::backward_euler) return simulate_textbook(file, progress);
   return fixed_steps(file, progress);
 }
 

@@ -30,7 +30,8 @@ using namespace wb::simulate;
 std::string advice(const SceneFile& scene, const wb::Diverged& e) {
   std::ostringstream out;
   out.precision(3);
-  const bool exp = !scene.adaptive() && wb::is_explicit(scene.scene().integrator);
+  const auto integrator = scene.fixed_step_integrator();
+  const bool exp = integrator && wb::is_explicit(*integrator);
   if (exp && std::isfinite(e.stable_dt_bound()) && e.stable_dt_bound() > 0)
     out << "What to change: \"dt\" (now " << scene.dt << ") to at most " << 0.9 * e.stable_dt_bound()
         << ", or \"integrator\": \"linearly_implicit\", stable at every dt.";

@@ -87,7 +87,8 @@ std::string parameters(const SceneFile& scene) {
   out << scene.mesh.vertices() << " vertices, " << scene.mesh.springs() << " springs, "
       << scene.pinned.size() << " pinned, dt = " << scene.dt << " s";
   if (scene.damping != 0) out << ", damping " << scene.damping << "/s";
-  const bool implicit = !scene.adaptive() && !is_explicit(scene.scene().integrator);
+  const auto integrator = scene.fixed_step_integrator();
+  const bool implicit = integrator && !is_explicit(*integrator);
   if (implicit) out << (scene.hessian == Hessian::projected ? ", projected Hessian" : ", exact Hessian");
   return out.str();
 }

@@ -256,8 +256,13 @@ void read_run(const json& root, double duration_override, SceneFile& s) {
 
 Scene SceneFile::scene() const {
   Scene s(mesh, pinned, g, dt, damping, hessian);
-  if (const auto it = kFixedStep.find(integrator); it != kFixedStep.end()) s.integrator = it->second;
+  if (const auto I = fixed_step_integrator()) s.integrator = *I;
   return s;
+}
+
+std::optional<Integrator> SceneFile::fixed_step_integrator() const {
+  const auto it = kFixedStep.find(integrator);
+  return it == kFixedStep.end() ? std::nullopt : std::optional<Integrator>(it->second);
 }
 
 bool SceneFile::adaptive() const { return kAdaptivePairs.count(integrator) > 0; }

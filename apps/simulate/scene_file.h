@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +42,8 @@ struct SceneFile {
   /// The scene as the workbook's wb::Scene (checks it), stepped by its integrator when that is
   /// one of wb::Integrator's (the fixed-step ones); an adaptive pair's steps are its own.
   Scene scene() const;
+  /// The file's integrator as one of wb::Integrator's; none for an adaptive pair.
+  std::optional<Integrator> fixed_step_integrator() const;
   /// Steps of dt over the duration: round(duration / dt).
   long steps() const;
   /// The frame times 0, 1/fps, 2/fps, ... <= duration.

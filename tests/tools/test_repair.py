@@ -92,6 +92,12 @@ class RepairSearch(unittest.TestCase):
         self.check("particle_kinetic_energy.without_vz", "05", 8, ["coordinate left out"])
 
 
+def parsed(path, chapter, exercise):
+    command = batch.compile_command(BUILD, (ROOT / "solutions" / chapter.name /
+                                            exercise.file).resolve())["command"]
+    return source.Source(path, source.compile_flags(command))
+
+
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
 class WholeValue(unittest.TestCase):
     """A repair that changes a variable as a whole where it is used (-grad at `return grad;`)
@@ -102,9 +108,7 @@ class WholeValue(unittest.TestCase):
             self.skipTest("chapter 05 is not in this build")
         case = "spring_gradient.halves_swapped"
         ch = chapter_of("05")
-        command = batch.compile_command(BUILD, (ROOT / "solutions" / ch.name /
-                                                "spring_gradient.cpp").resolve())["command"]
-        src = source.Source(CASES / f"{case}.cpp", source.compile_flags(command))
+        src = parsed(CASES / f"{case}.cpp", ch, ch.exercise("spring_gradient"))
         use = src.text.index("return grad;") + len("return ")
         negated = edits.Edit(use, use + len("grad"), "-grad", "sign_missing", "the sign of this term",
                              1, "grad")
@@ -165,12 +169,6 @@ class Rules(unittest.TestCase):
                 made = [x.text for x in edits.generate(src, edits.rules(e.repair_rules))
                         if x.rule == rule]
             self.assertIn(repaired, made, f"{exercise}: the edits of {rule} were {made}")
-
-
-def parsed(path, chapter, exercise):
-    command = batch.compile_command(BUILD, (ROOT / "solutions" / chapter.name /
-                                            exercise.file).resolve())["command"]
-    return source.Source(path, source.compile_flags(command))
 
 
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")

@@ -475,9 +475,11 @@ def gen_missing_coordinate(ctx, rule):
             if len(shapes) != 1 or len(set(used)) != len(used):
                 continue
             axes = "xyz" if used[0] in "xyz" else "012"
+            if not set(used) <= set(axes):
+                continue   # x and 0 mixed: not one sum over coordinates
             shape = shapes.pop()
             for c in axes:
-                if c not in used and set(used) <= set(axes):
+                if c not in used:
                     yield n.start, n.end, ctx.text(n) + " + " + shape.replace("{}", c)
 
 

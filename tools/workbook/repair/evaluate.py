@@ -58,7 +58,7 @@ def leave_one_out(chapter, build_dir, mutants, budget=60.0, extra_rules=None):
         hit = best is not None and bool(set(best.lines).union(*best.computed.values()) & changed)
         row = out.setdefault(exercise, {"mutants": 0, "hits": 0, "seconds": [], "details": [],
                                         "pass_public": []})
-        if result.note.startswith("every test of the exercise passes"):
+        if result.passes_already:
             row["pass_public"].append(path.stem)   # nothing to repair: a gap of the public tests
             say(f"    {path.stem:<58} passes every public test (a gap, not a search)")
             continue

@@ -47,7 +47,7 @@ def explain(chapter, exercise, tests, build_dir, show=False, budget=BUDGET, inde
 
 def lines(result, display, show=False, command=""):
     """The feedback of a search, as lines to print."""
-    if result.note and not result.repairs and "passes already" in result.note:
+    if result.passes_already:
         return ["every public test of this exercise passes"]
     if not result.repairs:
         if result.tried < result.candidates:

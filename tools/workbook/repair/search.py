@@ -14,6 +14,7 @@ from pathlib import Path
 from . import batch, edits, source
 
 CHUNK = 48          # candidates compiled in one translation unit
+PASSES_ALREADY = "every test of the exercise passes already"
 
 
 @dataclass
@@ -65,6 +66,11 @@ class Result:
     def found(self):
         return bool(self.repairs)
 
+    @property
+    def passes_already(self):
+        """Every public test of the exercise passes: nothing to repair."""
+        return not self.repairs and self.note == PASSES_ALREADY
+
 
 def progress(text, quiet):
     if not quiet and sys.stdout.isatty():
@@ -111,7 +117,7 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
         if repairs and stop_at_first:
             break
     if baseline is not None and not baseline:
-        return finish(src, [], state, start, set(), "every test of the exercise passes already")
+        return finish(src, [], state, start, set(), PASSES_ALREADY)
     if not repairs and pairs and time.monotonic() < deadline:
         doubles = pair_candidates(singles, improvers)
         state["total"] += len(doubles)
@@ -136,12 +142,12 @@ def finish(src, repairs, state, start, baseline, note):
     return Result(found, state["tried"], state["total"], time.monotonic() - start, baseline, note, src)
 
 
-def whole_values(src, edits):
+def whole_values(src, edit_set):
     """{variable: the lines that compute it} for each edit that changes a local variable as a
     whole where it is used (g -> -g, g -> g / l at `return g;`): such a repair is right, but the
     slip is where the variable is computed, which the feedback then names too."""
     out = {}
-    for e in edits:
+    for e in edit_set:
         name = src.text[e.start:e.end]
         if re.fullmatch(r"[A-Za-z_]\w*", name) and e.text != name and \
                 re.search(rf"\b{name}\b", e.text):
