@@ -148,13 +148,71 @@ double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g) 
 }
 }  // namespace wb
 """, "abs_hides_the_sign", "-(g.dot(x))"),
+    ("07", "selection_matrix", """#include "pins.h"
+#include <vector>
+namespace wb {
+Eigen::SparseMatrix<double> selection_matrix(int n, const Eigen::VectorXi& pinned) {
+  std::vector<bool> is_pinned(static_cast<std::size_t>(n), false);
+  for (Eigen::Index p = 0; p < pinned.size(); ++p) is_pinned[static_cast<std::size_t>(pinned[p])] = true;
+  std::vector<Eigen::Triplet<double>> ones;
+  int row = 0;
+  for (int i = 0; i < n && !is_pinned[static_cast<std::size_t>(i)]; ++i)
+    for (int c = 0; c < 3; ++c) ones.emplace_back(row++, 3 * i + c, 1.0);
+  Eigen::SparseMatrix<double> P(row, 3 * n);
+  P.setFromTriplets(ones.begin(), ones.end());
+  return P;
+}
+}  // namespace wb
+""", "condition_part_extra", "i < n"),
+    ("03", "forward_euler_step", """#include "euler.h"
+namespace wb {
+void forward_euler_step(const Dynamics& d, double dt, State& y, Workspace& w) {
+  d.f(y.q, y.v, w.f);
+  y.q += dt * y.v;
+  y.v += dt * w.f / d.m(0);
+}
+}  // namespace wb
+""", "one_coordinate_for_all", "y.v.array() += dt * w.f.array() / d.m.array()"),
+    ("06", "mass_matrix", """#include "assembly.h"
+#include <vector>
+namespace wb {
+Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    entries.push_back(Eigen::Triplet<double>(3 * i, 3 * i, m[i]));
+  }
+  Eigen::SparseMatrix<double> M(3 * m.size(), 3 * m.size());
+  M.setFromTriplets(entries.begin(), entries.end());
+  return M;
+}
+}  // namespace wb
+""", "coordinate_loop_missing",
+     "for (int c = 0; c < 3; ++c) entries.push_back(Eigen::Triplet<double>(3 * i + c, 3 * i + c, m[i]));"),
+    ("02", "phase_rhs", """#include "phase_space.h"
+namespace wb {
+Vector2d phase_rhs(const Spring1D& s, const Vector2d& y) {
+  return Vector2d(y(1), -s.k * y(0));
+}
+}  // namespace wb
+""", "state_order", "-s.k * y(1), y(0)"),
+    ("07", "full_coordinates", """#include "pins.h"
+namespace wb {
+VectorXd full_coordinates(const VectorXd& q_hat, const Eigen::SparseMatrix<double>& P,
+                          const VectorXd& b) {
+  const VectorXd free_part = P.transpose() * q_hat;
+  return free_part;
+}
+}  // namespace wb
+""", "parameter_unread", "free_part + b"),
 ]
 
 
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
 class Rules(unittest.TestCase):
-    """The error model's rules for an angle's quadrant, a projection's other part and an
-    absolute value, on wrong bodies of our own: each makes the edit that repairs it."""
+    """The error model's rules (an angle's quadrant, a projection's other part, an absolute
+    value, a condition's extra part, one coordinate for all, the coordinates' loop, the state's
+    order, a parameter never read) on wrong bodies of our own, none a catalogued mutant: each
+    makes the edit that repairs it."""
 
     def test_each_rule_makes_its_repair(self):
         for chapter, exercise, text, rule, repaired in RULE_CASES:

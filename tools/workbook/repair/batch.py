@@ -120,6 +120,18 @@ class Builder:
         self.compile_cmd = compile_command(self.build_dir,
                                            Path(command_source or source_path).resolve())
         self.link_cmd = link_command(self.build_dir, program)
+        self.live = set()        # the compilers running now (abort stops them)
+        self.aborted = False
+
+    def abort(self):
+        """Stops the compiles running now and refuses new ones until resume(): their chunks
+        are no longer wanted (a repair was found, or the time is up)."""
+        self.aborted = True
+        for proc in list(self.live):
+            proc.kill()
+
+    def resume(self):
+        self.aborted = False
 
     def compile(self, cpp, obj, optimise="-O1"):
         words = shlex.split(self.compile_cmd["command"])
@@ -139,9 +151,16 @@ class Builder:
                 w = optimise
             out.append(w)
             i += 1
-        r = subprocess.run(out, cwd=self.compile_cmd["directory"], capture_output=True, text=True,
-                           errors="replace")
-        return r.returncode == 0, r.stderr
+        if self.aborted:
+            return False, ""
+        proc = subprocess.Popen(out, cwd=self.compile_cmd["directory"], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, errors="replace")
+        self.live.add(proc)
+        try:
+            _, err = proc.communicate()
+        finally:
+            self.live.discard(proc)
+        return proc.returncode == 0 and not self.aborted, err
 
     def link(self, obj, exe_path):
         words = shlex.split(self.link_cmd)

@@ -206,10 +206,14 @@ def term_positions(ctx):
 
 
 def call_arguments(ctx, n):
-    """The argument nodes of a call (not the callee)."""
+    """The argument nodes of a call (not the callee; for a call operator, f(a, b) of a
+    lambda or A(i, j) of a matrix, and a subscript v[i], neither the object nor the operator)."""
     args = []
     for c in n.children:
         i = inner(c)
+        if n.spelling in ("operator()", "operator[]") and (c is n.children[0] or
+                                                         i.spelling == n.spelling):
+            continue
         if i.kind in ("MEMBER_REF_EXPR",) and i.spelling == n.spelling and c is n.children[0]:
             continue   # the callee (obj.method)
         if i.kind == "DECL_REF_EXPR" and i.spelling == n.spelling and c is n.children[0]:
@@ -282,7 +286,8 @@ def comma_items(ctx, n):
 def gen_swap_arguments(ctx, rule):
     for n in ctx.exprs():
         parent = outer(n).parent
-        if n.kind == "CALL_EXPR" and not n.spelling.startswith("operator"):
+        if n.kind == "CALL_EXPR" and (not n.spelling.startswith("operator") or
+                                      n.spelling == "operator()"):
             args = call_arguments(ctx, n)
         elif n.kind == "INIT_LIST_EXPR":
             args = n.children
@@ -300,10 +305,19 @@ def gen_swap_arguments(ctx, rule):
 
 
 def in_template_arguments(ctx, n):
-    """True for a literal between < and > (segment<3>: changing it changes a type)."""
-    before = [t for t in ctx.src.tokens if t[1] <= n.start][-1:]
-    after = [t for t in ctx.src.tokens if t[0] >= n.end][:1]
-    return bool(before and after and before[0][2] == "<" and after[0][2] in (">", ","))
+    """True for a literal between < and > (segment<3>, topLeftCorner<3, 3>: changing it changes
+    a type, and the compiler reports a type's error once for every copy that makes it)."""
+    toks = ctx.src.tokens
+    i = next((k for k, t in enumerate(toks) if t[0] >= n.start), None)
+    if i is None:
+        return False
+    j = i - 1
+    while j >= 0 and (toks[j][2] == "," or toks[j][3] == "LITERAL"):
+        j -= 1
+    k = i + 1
+    while k < len(toks) and (toks[k][2] == "," or toks[k][3] == "LITERAL"):
+        k += 1
+    return j >= 0 and toks[j][2] == "<" and k < len(toks) and toks[k][2] == ">"
 
 
 def gen_literal(ctx, rule):
@@ -483,6 +497,180 @@ def gen_missing_coordinate(ctx, rule):
                     yield n.start, n.end, ctx.text(n) + " + " + shape.replace("{}", c)
 
 
+def gen_drop_condition_part(ctx, rule):
+    """a && b -> a, and -> b (|| alike): a part of a condition that should not be there (a loop
+    that stops at the first zero coefficient, a test of one coordinate where the vertex is meant)."""
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] in ("&&", "||") and len(p[3]) == 2:
+            for x in p[3]:
+                yield n.start, n.end, ctx.text(x), (n.start, n.end)
+
+
+DYNAMIC_VECTOR = re.compile(r"^Eigen::Matrix<double, -1, 1(, 0(, -1, 1)?)?>$")
+STATEMENT_PARENTS = ("COMPOUND_STMT", "FOR_STMT", "IF_STMT", "WHILE_STMT")
+
+
+def statements(ctx):
+    """The simple statements of the functions (not blocks, loops or ifs themselves)."""
+    return [n for n in ctx.nodes if n.parent is not None and n.parent.kind in STATEMENT_PARENTS
+            and n.kind not in STATEMENT_PARENTS and not n.kind.endswith("_REF")]
+
+
+def coordinate_subscript(ctx, n):
+    """(the vector's node, the literal) for v[c] or v(c) of a dynamic-size vector and a literal
+    c, else None."""
+    if n.kind != "CALL_EXPR" or n.spelling not in ("operator[]", "operator()"):
+        return None
+    args = call_arguments(ctx, n)
+    obj = inner(n.children[0]) if n.children else None
+    if len(args) == 1 and inner(args[0]).kind == "INTEGER_LITERAL" and obj is not None and \
+            DYNAMIC_VECTOR.match(obj.type):
+        return obj, ctx.text(inner(args[0])).strip()
+    return None
+
+
+def whole_vector_splices(ctx, stmt):
+    """The splices that make a statement about one coordinate (y.v[0] += dt * f[0] / m[0]) one
+    about every coordinate (y.v.array() += dt * f.array() / m.array()), or None when it reads
+    no coordinate, reads two different ones, or also indexes with a variable."""
+    inside = [n for n in ctx.nodes if stmt.start <= n.start and n.end <= stmt.end]
+    subs = [(n, coordinate_subscript(ctx, n)) for n in inside
+            if n.kind == "CALL_EXPR" and n.spelling in ("operator[]", "operator()")]
+    if not subs or any(c is None and DYNAMIC_VECTOR.match(inner(n.children[0]).type)
+                       for n, c in subs if n.children):
+        return None
+    found = [(n, c) for n, c in subs if c is not None]
+    if not found or len({c[1] for _, c in found}) != 1:
+        return None
+    out = [(n.start, n.end, f"{simple(ctx, c[0])}.array()") for n, c in found]
+    taken = [(n.start, n.end) for n, _ in found]
+    for n in inside:   # the vectors the statement uses whole: arrays too, to mix with the others
+        if n.kind in ("DECL_REF_EXPR", "MEMBER_REF_EXPR") and DYNAMIC_VECTOR.match(n.type) and \
+                not any(a <= n.start and n.end <= b for a, b in taken) and \
+                not (n.parent is not None and n.parent.kind == "MEMBER_REF_EXPR" and
+                     n.parent.type.startswith("<bound")):
+            out.append((n.start, n.end, f"{ctx.text(n)}.array()"))
+            taken.append((n.start, n.end))
+    return sorted(out)
+
+
+def spliced(text, start, splices):
+    out, at = [], start
+    for a, b, t in splices:
+        out += [text[at:a], t]
+        at = b
+    return "".join(out), at
+
+
+def gen_whole_vector(ctx, rule):
+    """One coordinate where every coordinate was meant (a step that moves only y[0], a force
+    divided by the first mass only): each such statement with the whole vectors as arrays, and
+    all of a function's such statements at once."""
+    for f in ctx.functions:
+        found = []
+        for stmt in statements(ctx):
+            if stmt.function is not f:
+                continue
+            splices = whole_vector_splices(ctx, stmt)
+            if splices:
+                found.append((stmt, splices))
+                body, at = spliced(ctx.src.text, stmt.start, splices)
+                yield stmt.start, stmt.end, body + ctx.src.text[at:stmt.end]
+        if len(found) > 1:
+            first, last = found[0][0], found[-1][0]
+            body, at = spliced(ctx.src.text, first.start, [x for _, sp in found for x in sp])
+            yield first.start, last.end, body + ctx.src.text[at:last.end], (first.start, first.end)
+
+
+def gen_coordinate_loop(ctx, rule):
+    """A statement that writes one entry per vertex at 3 i where a vertex has three (x, y, z):
+    the statement in a loop over the coordinates c, with 3 i + c."""
+    s = str(rule.get("stride", 3))
+    for f in ctx.functions:
+        names = {n.spelling for n in ctx.nodes if n.function is f and n.spelling}
+        c = next(x for x in ("c", "d", "coord", "axis", "cc") if x not in names)
+        for stmt in statements(ctx):
+            if stmt.function is not f or stmt.kind in ("DECL_STMT", "RETURN_STMT"):
+                continue
+            splices = []
+            for n in ctx.nodes:
+                if not (stmt.start <= n.start and n.end <= stmt.end) or not is_integer(n):
+                    continue
+                p = operator_parts(ctx, n)
+                if p and p[0] == "*" and len(p[3]) == 2 and ctx.text(p[3][0]).strip() == s \
+                        and index_position(ctx, n) and not in_sum(ctx, n):
+                    splices.append((n.start, n.end, f"{ctx.text(n)} + {c}"))
+            if splices:
+                body, at = spliced(ctx.src.text, stmt.start, sorted(set(splices)))
+                a, b = statement_range(ctx, stmt)
+                yield a, b, (f"for (int {c} = 0; {c} < {s}; ++{c}) " + body +
+                             ctx.src.text[at:b]), (stmt.start, stmt.end)
+
+
+def in_sum(ctx, n):
+    p = outer(n).parent
+    pp = operator_parts(ctx, p) if p is not None else None
+    return bool(pp and pp[0] in ("+", "-") and len(pp[3]) == 2)
+
+
+SUBSCRIPT_01 = re.compile(r"(?<=[\[(])\s*([01])\s*(?=[\])])")
+
+
+def gen_state_order(ctx, rule):
+    """A pair built from y[0] and y[1] the other way round (the state read as (q, v) where it
+    is (v, q)): the two entries swapped and each y[0] <-> y[1]."""
+    for n in ctx.exprs():
+        if n.kind == "CALL_EXPR" and not n.spelling.startswith("operator"):
+            args = call_arguments(ctx, n)
+        elif n.kind == "INIT_LIST_EXPR":
+            args = n.children
+        else:
+            continue
+        if len(args) != 2 or args[0].type != args[1].type:
+            continue
+        x, y = (ctx.text(a) for a in args)
+        if not (SUBSCRIPT_01.search(x) and SUBSCRIPT_01.search(y)):
+            continue
+        flip = lambda t: SUBSCRIPT_01.sub(lambda m: "1" if m.group(1) == "0" else "0", t)
+        between = ctx.src.text[args[0].end:args[1].start]
+        yield args[0].start, args[1].end, flip(y) + between + flip(x)
+
+
+def gen_unread_parameter(ctx, rule):
+    """A parameter the function never reads, used where the formula has it: added to or taken
+    from a value of its type (+ b), or, a matrix, applied to one (P x, P^T x, x - P^T P x).
+    An unnamed parameter gets its header's name."""
+    for f in ctx.functions:
+        if not f.header_declared:
+            continue
+        used = {n.spelling for n in ctx.nodes if n.function is f and n.kind == "DECL_REF_EXPR"}
+        for i, (name, type_) in enumerate(f.params):
+            if name and name in used:
+                continue
+            contract = f.contract_names[i] if i < len(f.contract_names) else ""
+            b = name or contract
+            if not b or not FLOATISH.search(type_) or "Workspace" in type_:
+                continue
+            declarator = f.arguments[i].extent.end.offset
+            for n in term_positions(ctx):
+                if n.function is not f or n.start < declarator:
+                    continue
+                t = simple(ctx, n)
+                if re.search(r"Matrix<double, -?\d+, -?\d+|SparseMatrix", type_) and \
+                        not re.search(r"Matrix<double, -?\d+, 1\b", type_):
+                    made = [f"{b} * {t}", f"{b}.transpose() * {t}",
+                            f"{t} - {b}.transpose() * ({b} * {t})"]
+                else:
+                    made = [f"{t} + {b}", f"{t} - {b}"]
+                for m in made:
+                    if name:
+                        yield n.start, n.end, m
+                    else:   # name the parameter too: one splice from its declarator on
+                        yield (declarator, n.end, " " + b + ctx.src.text[declarator:n.start] + m,
+                               (n.start, n.end))
+
+
 def gen_drop_operand(ctx, rule):
     """a op b -> a, and -> b too when op is the first of `ops` (+ or *, which commute): a
     term or a factor too many."""
@@ -572,7 +760,7 @@ def gen_swap_variable(ctx, rule):
                 continue
             here = re.sub(r"\s+", "", ctx.text(n))
             base = here.split(".")[0].split("->")[0]
-            if is_declared_here(ctx, n):
+            if is_declared_here(ctx, n) or own_loop_header(ctx, n):
                 continue
             for text, offset in vars_.get(n.type, []):
                 if text == here or offset > n.start:
@@ -580,6 +768,18 @@ def gen_swap_variable(ctx, rule):
                 if text.split(".")[0] == base and "." not in here and "." in text:
                     continue   # y -> y.q changes the type; not the slip
                 yield n.start, n.end, text
+
+
+def own_loop_header(ctx, n):
+    """True for a for loop's own variable in its condition or increment (c < 3, ++c of
+    for (int c = 0; ...)): another variable there makes a loop that never ends."""
+    for loop in ctx.nodes:
+        if loop.kind == "FOR_STMT" and loop.start < n.start < loop.end and loop.children:
+            init, rest = loop.children[0], loop.children[1:-1]
+            if n.spelling in declared_names(ctx, init) and \
+                    any(c.start <= n.start and n.end <= c.end for c in rest):
+                return True
+    return False
 
 
 def is_declared_here(ctx, n):
@@ -762,4 +962,7 @@ GENERATORS = {
     "drop_method": gen_drop_method, "add_transpose": gen_add_transpose,
     "swap_statements": gen_swap_statements, "move_statement": gen_move_statement,
     "drop_statement": gen_drop_statement, "drop_static": gen_drop_static,
+    "drop_condition_part": gen_drop_condition_part, "whole_vector": gen_whole_vector,
+    "coordinate_loop": gen_coordinate_loop, "state_order": gen_state_order,
+    "unread_parameter": gen_unread_parameter,
 }

@@ -7,7 +7,7 @@ import itertools
 import re
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -136,8 +136,8 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
 
 
 def finish(src, repairs, state, start, baseline, note):
-    found = [Repair(r, tuple(sorted({src.line_of(e.start) for e in r})), whole_values(src, r))
-             for r in repairs]
+    found = [Repair(r, tuple(sorted({src.line_of((e.span or (e.start,))[0]) for e in r})),
+                    whole_values(src, r)) for r in repairs]
     found.sort(key=Repair.rank)
     return Result(found, state["tried"], state["total"], time.monotonic() - start, baseline, note, src)
 
@@ -165,7 +165,8 @@ def chunks(items, n):
 
 def pair_candidates(singles, improvers, limit=600):
     """Two-edit candidates: first the same change at two places (a variable or an index that
-    is wrong twice), then each single that made a failing test pass combined with the others."""
+    is wrong twice), two orders of arguments (a matrix built transposed: its entries' indices
+    and its size), then each single that made a failing test pass combined with the others."""
     seen = set()
 
     def pairs(combos):
@@ -187,30 +188,49 @@ def pair_candidates(singles, improvers, limit=600):
             swaps.setdefault((e.rule, frozenset((e.old, e.text))), []).append(e)
     same += pairs((a, b) for g in swaps.values() for a, b in itertools.combinations(g, 2)
                   if a.old != b.old)
+    orders = [e for e in singles if e.rule == "arguments_swapped"]   # a transpose: the entries'
+    same += pairs(itertools.combinations(orders, 2))                  # indices and the size
     mixed = pairs((imp, e) for (imp,) in improvers for e in singles)
     return (same + mixed)[:limit]
 
 
 def change_key(e):
     """Edits that make the same change at different places share a key: the rule and the new
-    text with the old text in it replaced by {} (3 * v[r / 3] and 3 * v[c / 3] alike)."""
-    return e.rule, e.text.replace(e.old, "{}") if e.old else e.text
+    text with the old text in it replaced by {} (3 * v[r / 3] and 3 * v[c / 3] alike), or, for
+    a replacement (w.ytilde -> y), the old text and the new."""
+    if e.old and e.old in e.text:
+        return e.rule, e.text.replace(e.old, "{}")
+    return e.rule, e.old, e.text
 
 
-def prebuilt(builder, src, chunk_list, deadline):
-    """(chunk, what build_chunk made of it) in order, the next chunk compiling while the
-    tests of the current one run (one core each)."""
-    with ThreadPoolExecutor(max_workers=1) as pool:
-        pending = pool.submit(build_chunk, builder, src, chunk_list[0], 0) if chunk_list else None
-        for i, chunk in enumerate(chunk_list):
-            built = pending.result()
-            pending = pool.submit(build_chunk, builder, src, chunk_list[i + 1], i + 1) \
-                if i + 1 < len(chunk_list) and time.monotonic() < deadline else None
-            yield chunk, built
-            if time.monotonic() > deadline:
-                break
-        if pending is not None:
-            pending.cancel()
+def prebuilt(builder, src, chunk_list, deadline, ahead=2):
+    """(chunk, what build_chunk made of it) in order, the next `ahead` chunks compiling while
+    the tests of the current one run: a chunk compiles in ~3 s and its tests run in ~1, so
+    two compiles at a time keep both cores busy."""
+    with ThreadPoolExecutor(max_workers=ahead) as pool:
+        pending = {}
+
+        def submit(i):
+            if i < len(chunk_list) and i not in pending and time.monotonic() < deadline:
+                pending[i] = pool.submit(build_chunk, builder, src, chunk_list[i], i)
+        for i in range(ahead):
+            submit(i)
+        try:
+            for i, chunk in enumerate(chunk_list):
+                if i not in pending:
+                    break
+                built = pending.pop(i).result()
+                submit(i + ahead)
+                yield chunk, built
+                if time.monotonic() > deadline:
+                    break
+        finally:   # also when the caller stops early: the chunks still compiling are not wanted
+            if pending:
+                builder.abort()
+                for f in pending.values():
+                    f.cancel()
+                wait(list(pending.values()))
+                builder.resume()
 
 
 def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, state, tick):
@@ -232,7 +252,7 @@ def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, stat
         if k == 0:
             t0 = time.monotonic()
             r = batch.run_tests(exe_path, 0, target.tests, timeout, fail_fast=False)
-            state["timeout"] = max(15.0, 10 * (time.monotonic() - t0))   # a candidate that loops
+            state["timeout"] = max(5.0, 10 * (time.monotonic() - t0))   # a candidate that loops
             return k, r
         passed, failed = batch.run_tests(exe_path, k, first, timeout, fail_fast=True)
         if not failed and rest:
@@ -262,7 +282,7 @@ def build_chunk(builder, src, chunk, number):
     alive = set(range(1, len(chunk) + 1))
     if not batch.batch_possible(src):
         return None
-    for attempt in range(4):
+    for attempt in range(6):   # each round drops the copies the compiler blamed
         kept = [chunk[k - 1] if k in alive else () for k in range(1, len(chunk) + 1)]
         cpp = n.with_suffix(".cpp")
         cpp.write_text(batch.batch_source(src, kept))
