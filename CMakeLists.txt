@@ -218,6 +218,15 @@ foreach(ch ${WB_CHAPTERS})
                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/mutants)
     endforeach()
   endif()
+
+  # Random differential testing for `verify --repairs`' mutation score: calls one exercise on
+  # random valid inputs (tests/equivalence/equivalence.h).
+  if(EXISTS ${CMAKE_SOURCE_DIR}/tests/equivalence/${ch}.cpp)
+    wb_chapter_libraries(${ch} reference libs)
+    add_executable(equivalence_${ch} ${CMAKE_SOURCE_DIR}/tests/equivalence/${ch}.cpp)
+    target_link_libraries(equivalence_${ch} PRIVATE ${libs} wb_warnings)
+    wb_reuse_pch(equivalence_${ch} wb_pch_eigen)
+  endif()
 endforeach()
 
 # Tests of the given code (argument checks, builders, drivers): not graded, reference only.

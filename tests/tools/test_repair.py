@@ -230,6 +230,47 @@ class Rules(unittest.TestCase):
 
 
 @unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class RandomEquivalence(unittest.TestCase):
+    """The mutation score's random differential testing (tests/equivalence/): every exercise
+    has random inputs, and they tell a slip from an edit that changes nothing."""
+
+    def test_every_exercise_has_random_inputs(self):
+        for ch in common.chapters():
+            program = BUILD / f"equivalence_{ch.name}"
+            if not built(BUILD, ch.number):
+                continue
+            self.assertTrue(program.is_file(), f"{program} is not built")
+            listed = runner_output([str(program), "--list"]).split()
+            self.assertEqual(sorted(listed), sorted(e.name for e in ch.exercises), ch.name)
+
+    def test_a_slip_differs_and_an_equivalent_edit_does_not(self):
+        if not built(BUILD, "01"):
+            self.skipTest("chapter 01 is not in this build")
+        from workbook.repair import evaluate
+        ch = chapter_of("01")
+        path = ROOT / "solutions" / ch.name / "exact_solution.cpp"
+        with tempfile.TemporaryDirectory(prefix="wb-equivalence-test-") as tmp:
+            b = batch.Builder(BUILD, path, f"test_{ch.name}_reference", Path(tmp))
+            src = source.Source(path, source.compile_flags(b.compile_cmd["command"]))
+            made = edits.generate(src, edits.rules())
+            # w -> -w changes nothing (cos is even, sin(-wt) / -w = sin(wt) / w); a sign does
+            same = next(e for e in made if e.rule == "sign_missing" and e.old.startswith("std::sqrt"))
+            slip = next(e for e in made if e.rule == "plus_minus")
+            exe, alive = search.build_chunk(b, src, [(same,), (slip,)], 0)
+            self.assertEqual(alive, {1, 2})
+            program = f"equivalence_{ch.name}"
+            self.assertEqual(evaluate.random_check(b, exe, 1, "exact_solution", program), "")
+            differs = evaluate.random_check(b, exe, 2, "exact_solution", program)
+            self.assertIn("y0 = (", differs)
+            print(f"\n{slip.old!r} -> {slip.text!r} differs at: {differs}")
+
+
+def runner_output(args):
+    import subprocess
+    return subprocess.run(args, capture_output=True, text=True, check=True).stdout
+
+
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
 class UnusedParameter(unittest.TestCase):
     """A parameter the student's function never reads is named when no repair is found; the
     reference reads every parameter but those exercises.json lets it ignore."""

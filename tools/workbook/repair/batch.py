@@ -162,8 +162,10 @@ class Builder:
             self.live.discard(proc)
         return proc.returncode == 0 and not self.aborted, err
 
-    def link(self, obj, exe_path):
-        words = shlex.split(self.link_cmd)
+    def link(self, obj, exe_path, program=None):
+        """Links obj first into the test program (or into `program`, another of the build's
+        programs of the chapter: tests/equivalence's)."""
+        words = shlex.split(self.link_cmd if program is None else link_command(self.build_dir, program))
         first_obj = next(i for i, w in enumerate(words) if w.endswith(".o"))
         o = words.index("-o")
         words[o + 1] = str(exe_path)

@@ -7,10 +7,13 @@
   names such a line as the one that computes what the edit changes. A mutant that passes every
   public test has nothing to repair: it is listed (pass_public), not counted.
 - mutation_score: every edit the rules make to the reference is a generated mutant; killed
-  when a public test fails on it. A survivor that observes exactly the reference's numbers on
-  every check of the public tests is counted equivalent (differential testing on the tests'
-  own inputs, not on random ones); the score is killed / (generated - equivalent), and the
-  other survivors, the tests' gaps, are listed with whether a hidden test kills them."""
+  when a public test fails on it. A survivor is equivalent when nothing tells it from the
+  reference: it observes exactly the reference's numbers on every check of the public tests,
+  and gives the reference's results on 200 random inputs of the exercise's valid input classes
+  (random differential testing: tests/equivalence/, one program per chapter, with the same
+  seed for both). The score is killed / (generated - equivalent); the other survivors, the
+  tests' gaps, are listed with whether a hidden test kills them and, when the random inputs
+  tell them apart, the first input that does."""
 import difflib
 import re
 import statistics
@@ -106,6 +109,57 @@ def same_observations(exe_path, variant, tests):
     return True
 
 
+RANDOM_CALLS = 200
+
+
+def random_results(exe_path, variant, exercise):
+    """[(numbers, input text)] of the chapter's equivalence program for copy `variant` of the
+    exercise, or None when the program has no random inputs for it."""
+    import os
+    import subprocess
+    env = dict(os.environ, WB_REPAIR_VARIANT=str(variant))
+    try:
+        r = subprocess.run([str(exe_path), "--exercise", exercise, "--count", str(RANDOM_CALLS)],
+                           capture_output=True, text=True, timeout=60, env=env,
+                           preexec_fn=runner.limits(2048))
+    except subprocess.TimeoutExpired:
+        return [("timeout", "")]
+    if r.returncode == 2 and "no random inputs" in r.stderr:
+        return None
+    out = []
+    for line in r.stdout.splitlines():
+        numbers, _, given = line.partition(" | in ")
+        out.append((numbers, given))
+    if r.returncode != 0:
+        out.append((f"exit {r.returncode}", ""))
+    return out
+
+
+def agree(a, b):
+    """Two lines of numbers (equivalence.h's `out ...`) alike to rounding (1e-10 of the
+    result's scale: the copies compile alike, so an equivalent edit differs by reassociation
+    at most)."""
+    x, y = a.split()[1:], b.split()[1:]
+    if len(x) != len(y):
+        return False
+    try:
+        u, v = [float(t) for t in x], [float(t) for t in y]
+    except ValueError:
+        return x == y
+    scale = max([abs(t) for t in u + v if t == t and abs(t) != float("inf")] + [1e-300])
+    return all(p == q or (p != p and q != q) or abs(p - q) <= 1e-10 * scale for p, q in zip(u, v))
+
+
+def random_difference(reference, variant):
+    """The first input on which the two runs' results differ ('' when all agree)."""
+    if len(reference) != len(variant):
+        return "a different number of calls"
+    for (a, given), (b, _) in zip(reference, variant):
+        if not agree(a, b):
+            return given or a
+    return ""
+
+
 def mutation_score(chapter, build_dir, exercises, extra_rules=None):
     """{exercise: {"generated", "killed", "score", "survivors": [...]}} for the reference."""
     out = {}
@@ -116,6 +170,8 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
         everything = [t.name for t in runner.manifest(Path(build_dir) / program)
                       if t.exercise == e.name]
         builder = batch.Builder(build_dir, path, program, Path(build_dir) / "repair" / "mut" / e.name)
+        equivalence = f"equivalence_{chapter.name}" if (
+            ROOT / "tests" / "equivalence" / f"{chapter.name}.cpp").is_file() else None
         src = source.Source(path, source.compile_flags(builder.compile_cmd["command"]))
         generated = edits.generate(src, edits.rules((extra_rules or {}).get(e.name, [])))
         start = time.monotonic()
@@ -136,10 +192,13 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
                 hidden = sorted(set(everything) - set(tests))
                 _, hfailed = batch.run_tests(exe_path, k, hidden, 20) if hidden else (set(), set())
                 g = chunk[k - 1][0]
+                alike = same_observations(exe_path, k, runner_tests)
+                differs = random_check(builder, exe_path, k, e.name, equivalence) if alike else ""
                 survivors.append({"line": src.line_of(g.start), "rule": g.rule,
                                   "edit": f"{src.text[g.start:g.end]!r} -> {g.text!r}",
                                   "killed_by_hidden": bool(hfailed),
-                                  "equivalent": same_observations(exe_path, k, runner_tests)})
+                                  "equivalent": alike and differs == "",
+                                  "random_inputs_differ_at": differs or None})
         compiled = len(generated) - broken
         equivalent = sum(s["equivalent"] for s in survivors)
         live = compiled - equivalent
@@ -151,5 +210,30 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
             f"public tests ({out[e.name]['score']:.0%}); {equivalent} equivalent; "
             f"{len(gaps)} survive ({sum(s['killed_by_hidden'] for s in gaps)} killed by a hidden test)")
         for g in gaps:
-            say(f"        survives: line {g['line']} {g['rule']}: {g['edit']}")
+            why = f" (random inputs tell it apart: {g['random_inputs_differ_at'][:150]})" \
+                if g["random_inputs_differ_at"] else ""
+            say(f"        survives: line {g['line']} {g['rule']}: {g['edit']}{why}")
     return out
+
+
+LINKED = {}   # (chunk object, its mtime) -> (its equivalence program, copy 0's results)
+
+
+def random_check(builder, exe_path, variant, exercise, program):
+    """'' when copy `variant` of the chunk gives copy 0's results on the equivalence
+    program's random inputs (or there is no such program), else the first input that differs.
+    The chunk is linked into the program once (LINKED: by the chunk's object)."""
+    if program is None:
+        return ""
+    obj = Path(exe_path).with_suffix(".o")
+    key = (str(obj), obj.stat().st_mtime)
+    if key not in LINKED:
+        exe = Path(exe_path).with_suffix(".equivalence")
+        ok, err = builder.link(obj, exe, program)
+        if not ok:
+            raise RuntimeError(f"cannot link {obj} into {program}: {err[-2000:]}")
+        LINKED[key] = (exe, random_results(exe, 0, exercise))
+    exe, reference = LINKED[key]
+    if reference is None:
+        return ""
+    return random_difference(reference, random_results(exe, variant, exercise))

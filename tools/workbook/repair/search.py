@@ -119,7 +119,7 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
     if baseline is not None and not baseline:
         return finish(src, [], state, start, set(), PASSES_ALREADY)
     if not repairs and pairs and time.monotonic() < deadline:
-        doubles = pair_candidates(singles, improvers)
+        doubles = pair_candidates(singles, improvers, src)
         state["total"] += len(doubles)
         for chunk, built in prebuilt(builder, src, list(chunks(doubles, CHUNK)), deadline):
             outcome = run_chunk(built, chunk, target, failing, jobs, with_original=False,
@@ -163,7 +163,7 @@ def chunks(items, n):
         yield items[i:i + n]
 
 
-def pair_candidates(singles, improvers, limit=600):
+def pair_candidates(singles, improvers, src=None, limit=600):
     """Two-edit candidates: first the same change at two places (a variable or an index that
     is wrong twice), two orders of arguments (a matrix built transposed: its entries' indices
     and its size), then each single that made a failing test pass combined with the others."""
@@ -176,7 +176,7 @@ def pair_candidates(singles, improvers, limit=600):
             if not a.overlaps(b) and key not in seen:
                 seen.add(key)
                 out.append(tuple(sorted((a, b), key=lambda e: e.start)))
-        out.sort(key=lambda p: (sum(e.cost for e in p), p[0].start))
+        out.sort(key=lambda p: (sum(e.cost for e in p), not parallel(src, *p), p[0].start))
         return out
     by_change = {}
     for e in singles:
@@ -192,6 +192,22 @@ def pair_candidates(singles, improvers, limit=600):
     same += pairs(itertools.combinations(orders, 2))                  # indices and the size
     mixed = pairs((imp, e) for (imp,) in improvers for e in singles)
     return (same + mixed)[:limit]
+
+
+def parallel(src, a, b):
+    """True when edits a and b sit at the same place of two statements of the same shape (the
+    stages of a Runge-Kutta step, the q and v lines of an update): the same slip copied from
+    one line to the next, the likelier pair."""
+    if src is None or src.line_of(a.start) == src.line_of(b.start):
+        return False
+    return shape_before(src, a.start) == shape_before(src, b.start)
+
+
+def shape_before(src, offset):
+    """The tokens of offset's line before it, names and numbers as placeholders."""
+    first = src.text.rfind("\n", 0, offset) + 1
+    return tuple("I" if t[3] == "IDENTIFIER" else "L" if t[3] == "LITERAL" else t[2]
+                 for t in src.tokens_in(first, offset))
 
 
 def change_key(e):
