@@ -15,6 +15,8 @@ INTEGER = re.compile(r"^(int|long|long long|unsigned( int| long)?|short|std::siz
                      r"unsigned long|long int|std::ptrdiff_t|ptrdiff_t)$")
 
 
+INERT_CALLS = {"reserve"}   # their arguments change no result (a capacity): no edit there
+
 LOOP_RULES = {"term_dropped", "literal_value", "compare_strict", "compare_strict_gt", "variable",
               "loop_bound", "factor_too_many", "plus_minus"}
 
@@ -61,19 +63,23 @@ def generate(src, rule_table, functions=None):
     out = {}
     ctx = Context(src, functions)
     loops = [c for n in ctx.nodes if n.kind == "FOR_STMT" for c in n.children[1:2]]
+    inert = [(a.start, a.end) for n in ctx.nodes if n.kind == "CALL_EXPR" and
+             n.spelling in INERT_CALLS for a in call_arguments(ctx, n)]
     for rule in rule_table:
         gen = GENERATORS.get(rule["match"])
         if gen is None:
             continue
         for item in gen(ctx, rule):
             start, end, text = item[:3]
-            if src.text[start:end] == text:
+            if src.text[start:end] == text or any(a <= start and end <= b for a, b in inert):
                 continue
             kind = rule["kind"]
             if rule["id"] in LOOP_RULES and any(c.start <= start and end <= c.end for c in loops):
                 kind = "this loop's bound"   # a slip in a for condition is the loop's bound
+            if len(item) > 4:   # the generator names what the kind speaks of ({name})
+                kind = kind.format(**item[4])
             e = Edit(start, end, text, rule["id"], kind, int(rule.get("cost", 2)),
-                     src.text[start:end], item[3] if len(item) > 3 else (start, end))
+                     src.text[start:end], item[3] if len(item) > 3 and item[3] else (start, end))
             key = (start, end, text)
             if key not in out or out[key].cost > e.cost:
                 out[key] = e
@@ -202,7 +208,10 @@ def term_positions(ctx):
                   if t[2] == "="]
             if init and eq:   # `T x = e;`, not `T x(n, n)`, whose "initializer" is the declarator
                 add(init[-1])
-    return [n for n in out if is_floatish(n)]
+    return [n for n in out if is_floatish(n) and not ZERO.fullmatch(ctx.text(n).strip())]
+
+
+ZERO = re.compile(r"0(\.0*)?([eE][+-]?\d+)?[fFlL]?|0?\.0+")   # a sign or a factor changes nothing
 
 
 def call_arguments(ctx, n):
@@ -665,10 +674,10 @@ def gen_unread_parameter(ctx, rule):
                     made = [f"{t} + {b}", f"{t} - {b}"]
                 for m in made:
                     if name:
-                        yield n.start, n.end, m
+                        yield n.start, n.end, m, None, {"name": b}
                     else:   # name the parameter too: one splice from its declarator on
                         yield (declarator, n.end, " " + b + ctx.src.text[declarator:n.start] + m,
-                               (n.start, n.end))
+                               (n.start, n.end), {"name": b})
 
 
 def gen_drop_operand(ctx, rule):
@@ -882,13 +891,18 @@ def used_names(ctx, s):
     return {n.spelling for n in ctx.nodes if n.kind == "DECL_REF_EXPR" and s.start <= n.start < s.end}
 
 
+def inert(statement):
+    """A call that changes no result (v.reserve(n)): moving or dropping it changes nothing."""
+    return statement.kind == "CALL_EXPR" and statement.spelling in INERT_CALLS
+
+
 def gen_swap_statements(ctx, rule):
     for n in ctx.nodes:
         if n.kind != "COMPOUND_STMT":
             continue
         stmts = n.children
         for a, b in zip(stmts, stmts[1:]):
-            if a.kind == "RETURN_STMT" or b.kind == "RETURN_STMT":
+            if a.kind == "RETURN_STMT" or b.kind == "RETURN_STMT" or inert(a) or inert(b):
                 continue
             if declared_names(ctx, a) & used_names(ctx, b) or declared_names(ctx, b) & used_names(ctx, a):
                 continue
@@ -905,7 +919,7 @@ def gen_move_statement(ctx, rule):
             continue
         stmts = [s for s in n.children]
         for i, a in enumerate(stmts):
-            if a.kind in ("RETURN_STMT", "DECL_STMT"):
+            if a.kind in ("RETURN_STMT", "DECL_STMT") or inert(a):
                 continue
             ra = statement_range(ctx, a)
             for j, b in enumerate(stmts):
@@ -929,7 +943,7 @@ def gen_drop_statement(ctx, rule):
         if n.kind != "COMPOUND_STMT":
             continue
         for s in n.children:
-            if s.kind in ("DECL_STMT", "RETURN_STMT", "NULL_STMT"):
+            if s.kind in ("DECL_STMT", "RETURN_STMT", "NULL_STMT") or inert(s):
                 continue
             a, b = statement_range(ctx, s)
             yield a, b, ""
