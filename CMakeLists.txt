@@ -71,6 +71,14 @@ target_compile_options(wb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 add_library(wb_student_warnings INTERFACE)
 target_compile_options(wb_student_warnings INTERFACE -Wall -Wno-unused-parameter
                        -Wno-unused-variable)
+# Eigen's size and index checks stay on, and throw, in the student's files and the mutants
+# (chapters/common/eigen_checks.h): an index past the end fails a test instead of passing by
+# the luck of what lies beyond. It must come before Eigen: first in the lenient precompiled
+# header (below), or force-included without one.
+set(WB_STUDENT_CHECKS ${CMAKE_SOURCE_DIR}/chapters/common/eigen_checks.h)
+if(NOT WB_PCH)
+  target_compile_options(wb_student_warnings INTERFACE -include ${WB_STUDENT_CHECKS})
+endif()
 
 # Given code: types, checks, drivers, builders (students get it whole).
 file(GLOB WB_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/common/*.cpp)
@@ -87,7 +95,8 @@ target_link_libraries(wb_common INTERFACE wb_core)
 # The precompiled Eigen headers live in targets of their own, one per set of flags (GCC ignores
 # a precompiled header made with other macros: wb_core has tinyobjloader's, and -Wpedantic
 # changes one): wb_pch_eigen for the reference, wb_pch_eigen_lenient for the student's files
-# and the mutants. Only system headers go in them: the grading sandbox reads the lenient one.
+# and the mutants. Only system headers go in them (and, first in the lenient one, the given
+# chapters/common/eigen_checks.h): the grading sandbox reads the lenient one (grading/slot.py).
 if(WB_PCH)
   set(pch_source ${CMAKE_BINARY_DIR}/wb_pch_eigen.cpp)
   if(NOT EXISTS ${pch_source})
@@ -96,8 +105,12 @@ if(WB_PCH)
   foreach(flavour "" _lenient)
     add_library(wb_pch_eigen${flavour} OBJECT ${pch_source})
     target_link_libraries(wb_pch_eigen${flavour} PRIVATE Eigen3::Eigen)
-    target_precompile_headers(wb_pch_eigen${flavour} PRIVATE <Eigen/Core> <Eigen/Sparse> <vector>
-                              <string>)
+    set(checks "")
+    if(flavour STREQUAL "_lenient")
+      set(checks ${WB_STUDENT_CHECKS})
+    endif()
+    target_precompile_headers(wb_pch_eigen${flavour} PRIVATE ${checks} <Eigen/Core> <Eigen/Sparse>
+                              <vector> <string>)
   endforeach()
   target_link_libraries(wb_pch_eigen PRIVATE wb_warnings)
   target_link_libraries(wb_pch_eigen_lenient PRIVATE wb_student_warnings)

@@ -98,8 +98,9 @@ else
 fi
 
 if [[ $BUILD == student ]]; then
-  # Eigen's checks stay on and throw (src/eigen_checks.h): a shape mistake becomes a message.
-  CHECKS=(-include "$HERE/src/eigen_checks.h")
+  # Eigen's checks stay on and throw (chapters/common/eigen_checks.h, as in the workbook's
+  # student build): a shape mistake becomes a message.
+  CHECKS=(-include "$ROOT/chapters/common/eigen_checks.h")
 else
   CHECKS=(-DNDEBUG)
 fi

@@ -7,7 +7,7 @@
                      readable by others
       build/         0700: configured for the graded chapters, -DWB_MUTANTS=OFF
       pch/           0755: a copy of the student's files' precompiled header (Eigen and the
-                     standard library, nothing of the workbook: checked), which the sandboxed
+                     standard library, and the given eigen_checks.h: checked), which the sandboxed
                      compile reads instead of the build's (the build stays closed to it)
       cc/            private temporary folders of the sandboxed compiles
       lock           flock'ed while a submission is being built here
@@ -49,6 +49,9 @@ OPEN_TOP = {"chapters", "data"}     # what the sandboxed compile and the tests m
 # The precompiled header of the student's files (CMakeLists.txt), as CMake's Ninja generator
 # makes it: the build's CMakeFiles/TARGET.dir/cmake_pch.hxx and its .gch beside it.
 PCH_TARGET = "wb_pch_eigen_lenient"
+# The one header of the workbook that header begins with: given code (Eigen's checks on, in the
+# student's files), which the handout holds too.
+EIGEN_CHECKS = "chapters/common/eigen_checks.h"
 
 
 # The parts of the instructor tree a student may see (what the handout holds, `release`); the
@@ -301,8 +304,8 @@ class Slot:
         """Copies the student's precompiled header (`header` and its .gch) into pch/, where the
         sandboxed compile may read it: the compile's -include of the build's header is pointed
         at the copy (sandbox.compile_main). Refused unless everything that went into it is a
-        system header (Eigen, the standard library): the sandbox must learn nothing of the
-        workbook from it."""
+        system header (Eigen, the standard library) or the given eigen_checks.h: the sandbox
+        must learn nothing of the workbook from it."""
         self.pch_map = {}
         if header is None:
             return
@@ -312,9 +315,10 @@ class Slot:
         if not gch.is_file() or deps is None:
             raise WorkbookError(f"the precompiled header {rel} was not built, or ninja has no "
                                 "record of what went into it (a problem of the instructor tree)")
+        given = (self.src / EIGEN_CHECKS).resolve()
         inside = [d for d in deps if not d.startswith(checks.SYSTEM_INCLUDES)
                   and Path(d if d.startswith("/") else self.build / d).resolve().parent
-                  != header.parent]
+                  != header.parent and Path(d).resolve() != given]
         if inside:
             raise WorkbookError(f"the student's precompiled header {rel} holds {inside[0]}: only "
                                 "system headers (Eigen, the standard library) may go into it, "

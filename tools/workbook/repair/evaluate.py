@@ -101,12 +101,19 @@ def same_observations(exe_path, variant, tests):
             runs.append({x.key: x.got for x in o.observations or []})
         if runs[0].keys() != runs[1].keys():
             return False
-        for key, got in runs[0].items():
-            other = runs[1][key]
-            if len(got) != len(other) or any(
-                    not (a == b or abs(a - b) <= 1e-13 * max(abs(a), abs(b))) for a, b in zip(got, other)):
-                return False
+        if any(not close(got, runs[1][key]) for key, got in runs[0].items()):
+            return False
     return True
+
+
+def close(u, v):
+    """Two lists of numbers alike to rounding: 1e-10 of their scale (the copies compile alike,
+    so an equivalent edit differs by a reassociation at most; the tests' own tolerances are
+    1e-12 relative and looser)."""
+    if len(u) != len(v):
+        return False
+    scale = max([abs(t) for t in list(u) + list(v) if t == t and abs(t) != float("inf")] + [1e-300])
+    return all(p == q or (p != p and q != q) or abs(p - q) <= 1e-10 * scale for p, q in zip(u, v))
 
 
 RANDOM_CALLS = 200
@@ -136,18 +143,12 @@ def random_results(exe_path, variant, exercise):
 
 
 def agree(a, b):
-    """Two lines of numbers (equivalence.h's `out ...`) alike to rounding (1e-10 of the
-    result's scale: the copies compile alike, so an equivalent edit differs by reassociation
-    at most)."""
+    """Two lines of numbers (equivalence.h's `out ...`) alike to rounding (close)."""
     x, y = a.split()[1:], b.split()[1:]
-    if len(x) != len(y):
-        return False
     try:
-        u, v = [float(t) for t in x], [float(t) for t in y]
+        return close([float(t) for t in x], [float(t) for t in y])
     except ValueError:
         return x == y
-    scale = max([abs(t) for t in u + v if t == t and abs(t) != float("inf")] + [1e-300])
-    return all(p == q or (p != p and q != q) or abs(p - q) <= 1e-10 * scale for p, q in zip(u, v))
 
 
 def random_difference(reference, variant):
