@@ -74,9 +74,13 @@ target_compile_options(wb_student_warnings INTERFACE -Wall -Wno-unused-parameter
 # Eigen's size and index checks stay on, and throw, in the student's files and the mutants
 # (chapters/common/eigen_checks.h): an index past the end fails a test instead of passing by
 # the luck of what lies beyond. It must come before Eigen: first in the lenient precompiled
-# header (below), or force-included without one.
-set(WB_STUDENT_CHECKS ${CMAKE_SOURCE_DIR}/chapters/common/eigen_checks.h)
-if(NOT WB_PCH)
+# header (below), or force-included without one. Not in the sanitizer build (a Debug build:
+# there Eigen's own assert aborts, and the sanitizer's report of the abort names the line).
+set(WB_STUDENT_CHECKS "")
+if(NOT WB_SANITIZE)
+  set(WB_STUDENT_CHECKS ${CMAKE_SOURCE_DIR}/chapters/common/eigen_checks.h)
+endif()
+if(NOT WB_PCH AND WB_STUDENT_CHECKS)
   target_compile_options(wb_student_warnings INTERFACE -include ${WB_STUDENT_CHECKS})
 endif()
 

@@ -344,6 +344,28 @@ class Sanitizer(unittest.TestCase):
         ch = chapter_of("04")
         self.assertIsNone(sanitized.reduce("[  PASSED  ] 1 test.\n", ch, {}))
 
+    def test_the_student_build_checks_eigen_indices(self):
+        """Compiled as a student's file (chapters/common/eigen_checks.h), the loop one past the
+        end fails its test with the check's message, which check then re-runs here for the
+        line; the message check looks for is the header's."""
+        header = (ROOT / "chapters" / "common" / "eigen_checks.h").read_text()
+        self.assertIn(f'"{sanitized.EIGEN_CHECK}', header)
+        if not built(BUILD, "04"):
+            self.skipTest("chapter 04 is not in this build")
+        case = CASES / "heun_step.loop_one_past_the_end.cpp"
+        ch = chapter_of("04")
+        with tempfile.TemporaryDirectory(prefix="wb-checks-test-") as tmp:
+            b = batch.Builder(BUILD, case, f"test_{ch.name}_reference", Path(tmp),
+                              command_source=ch.folder / "heun_step.cpp")
+            ok, err = b.compile(case, Path(tmp) / "case.o")
+            self.assertTrue(ok, err)
+            ok, err = b.link(Path(tmp) / "case.o", Path(tmp) / "case.exe")
+            self.assertTrue(ok, err)
+            test = public_tests(BUILD, ch, "heun_step")[0]
+            outcome = runner.run_one(Path(tmp) / "case.exe", test)
+        self.assertEqual(outcome.status, "failed", outcome.message)
+        self.assertIn(sanitized.EIGEN_CHECK, outcome.message)
+
 
 class CheckLayout(unittest.TestCase):
     """check prints a crash once per exercise, in one sentence, and no framework banner; the

@@ -138,18 +138,20 @@ TWO_ANSWERS = "the same input twice gave two different answers"
 
 
 def sanitizer_reports(r, build_dir):
-    """{test: the sanitizer's sentence} for the failing public tests that crashed, timed out
-    or gave two answers to one input, re-run in a sanitizer build (repair/sanitized.py); {}
+    """{test: the sanitizer's sentence} for the failing public tests that crashed, timed out,
+    gave two answers to one input or failed one of Eigen's index checks, re-run in a sanitizer
+    build (repair/sanitized.py), which names the line; {}
     when there are none or the build cannot be made. "State kept between calls" is only
     believed when that run is clean."""
     if r.compile_error or build_dir is None:
         return {}
+    from .repair import sanitized
     suspects = [o.test for o in r.outcomes if o.status in ("crashed", "timeout") and
                 not o.message.startswith(runner.PASSED_THEN_EXIT) or
-                (o.status == "failed" and TWO_ANSWERS in (o.message or ""))]
+                (o.status == "failed" and any(m in (o.message or "") for m in
+                                              (TWO_ANSWERS, sanitized.EIGEN_CHECK)))]
     if not suspects:
         return {}
-    from .repair import sanitized
     try:
         return {k: v for k, v in sanitized.rerun(r.chapter, suspects, build_dir).items() if v}
     except WorkbookError as err:

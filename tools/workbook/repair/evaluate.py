@@ -6,10 +6,11 @@
   the exercise pass by an edit on a line the mutant changed (diffed against the reference), or
   names such a line as the one that computes what the edit changes. A mutant that passes every
   public test has nothing to repair: it is listed (pass_public), not counted.
-- mutation_score: every edit the rules make to the reference is a generated mutant; killed
-  when a public test fails on it. A survivor is equivalent when nothing tells it from the
-  reference: it observes exactly the reference's numbers on every check of the public tests,
-  and gives the reference's results on 200 random inputs of the exercise's valid input classes
+- mutation_score: every edit the rules make to the reference is a generated mutant, compiled
+  as a student's file is (Eigen's checks on); killed when a public test fails on it. A
+  survivor is equivalent when nothing tells it from the reference: it observes the reference's
+  numbers (to rounding) on every check of the public tests, and gives the reference's results
+  on 200 random inputs of the exercise's valid input classes
   (random differential testing: tests/equivalence/, one program per chapter, with the same
   seed for both). The score is killed / (generated - equivalent); the other survivors, the
   tests' gaps, are listed with whether a hidden test kills them and, when the random inputs
@@ -170,7 +171,8 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
         program = f"test_{chapter.name}_reference"
         everything = [t.name for t in runner.manifest(Path(build_dir) / program)
                       if t.exercise == e.name]
-        builder = batch.Builder(build_dir, path, program, Path(build_dir) / "repair" / "mut" / e.name)
+        builder = batch.Builder(build_dir, path, program, Path(build_dir) / "repair" / "mut" / e.name,
+                                chapter.folder / e.file)   # compiled as a student's file is
         equivalence = f"equivalence_{chapter.name}" if (
             ROOT / "tests" / "equivalence" / f"{chapter.name}.cpp").is_file() else None
         src = source.Source(path, source.compile_flags(builder.compile_cmd["command"]))

@@ -31,6 +31,11 @@ KINDS = {
 }
 
 
+# The start of the message of Eigen's checks in the student's build (chapters/common/
+# eigen_checks.h): a test that fails with it is re-run here too, for the line.
+EIGEN_CHECK = "an index past the end of a vector or matrix"
+
+
 def build_dir_for(build_dir):
     """The sanitizer build beside a build folder: the one `./workbook sanitize` (and ctest's
     workbook.sanitize) makes for the reference, so the student's chapter reuses its objects."""
