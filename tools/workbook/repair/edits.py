@@ -419,12 +419,23 @@ def gen_wrap(ctx, rule):
     `templates` ({} is the term; {index}, each subscript the term reads elements with: the i of
     dt * f[i])."""
     want = re.compile(rule.get("type", "."))
-    for n in term_positions(ctx):
+    for n in term_positions(ctx) + right_factors(ctx):
         if want.search(n.type):
             indices = sorted(set(re.findall(r"\[\s*(\w+)\s*\]", ctx.text(n))))
             for t in rule["templates"]:
                 for i in (indices if "{index}" in t else [None]):
                     yield n.start, n.end, t.replace("{index}", i or "").replace("{}", simple(ctx, n))
+
+
+def right_factors(ctx):
+    """The right operands of products (the v of P * v: a factor missing there, M, belongs
+    between the two)."""
+    out = []
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if p and p[0] == "*" and len(p[3]) == 2:
+            out.append(inner(p[3][1]))
+    return out
 
 
 def gen_drop_abs(ctx, rule):
