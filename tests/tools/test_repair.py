@@ -148,22 +148,13 @@ double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g) 
 }
 }  // namespace wb
 """, "abs_hides_the_sign", "-(g.dot(x))"),
-    ("07", "selection_matrix", """#include "pins.h"
-#include <vector>
+    ("01", "force", """#include "spring_1d.h"
 namespace wb {
-Eigen::SparseMatrix<double> selection_matrix(int n, const Eigen::VectorXi& pinned) {
-  std::vector<bool> is_pinned(static_cast<std::size_t>(n), false);
-  for (Eigen::Index p = 0; p < pinned.size(); ++p) is_pinned[static_cast<std::size_t>(pinned[p])] = true;
-  std::vector<Eigen::Triplet<double>> ones;
-  int row = 0;
-  for (int i = 0; i < n && !is_pinned[static_cast<std::size_t>(i)]; ++i)
-    for (int c = 0; c < 3; ++c) ones.emplace_back(row++, 3 * i + c, 1.0);
-  Eigen::SparseMatrix<double> P(row, 3 * n);
-  P.setFromTriplets(ones.begin(), ones.end());
-  return P;
+double force(const Spring1D& s, double q) {
+  return q > 0 && s.k > 0 ? -s.k * q : 0.0;   // no force for q < 0: a test too many
 }
 }  // namespace wb
-""", "condition_part_extra", "i < n"),
+""", "condition_part_extra", "s.k > 0"),
     ("03", "forward_euler_step", """#include "euler.h"
 namespace wb {
 void forward_euler_step(const Dynamics& d, double dt, State& y, Workspace& w) {
