@@ -316,9 +316,9 @@ class Slot:
             raise WorkbookError(f"the precompiled header {rel} was not built, or ninja has no "
                                 "record of what went into it (a problem of the instructor tree)")
         given = (self.src / EIGEN_CHECKS).resolve()
+        resolved = {d: Path(d if d.startswith("/") else self.build / d).resolve() for d in deps}
         inside = [d for d in deps if not d.startswith(checks.SYSTEM_INCLUDES)
-                  and Path(d if d.startswith("/") else self.build / d).resolve().parent
-                  != header.parent and Path(d).resolve() != given]
+                  and resolved[d].parent != header.parent and resolved[d] != given]
         if inside:
             raise WorkbookError(f"the student's precompiled header {rel} holds {inside[0]}: only "
                                 "system headers (Eigen, the standard library) may go into it, "

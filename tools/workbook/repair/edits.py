@@ -6,6 +6,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from .batch import splice
+
 MODEL = Path(__file__).with_name("error_model.json")
 
 ARITH = {"+", "-", "*", "/"}
@@ -292,18 +294,22 @@ def comma_items(ctx, n):
     return None if items is None else items + [p[3][1]]
 
 
-def gen_swap_arguments(ctx, rule):
+def argument_lists(ctx):
+    """The items of each call (a lambda's and a matrix's call operator too), initializer list
+    and Eigen comma initializer (A << a, b, c)."""
     for n in ctx.exprs():
         parent = outer(n).parent
         if n.kind == "CALL_EXPR" and (not n.spelling.startswith("operator") or
                                       n.spelling == "operator()"):
-            args = call_arguments(ctx, n)
+            yield call_arguments(ctx, n)
         elif n.kind == "INIT_LIST_EXPR":
-            args = n.children
+            yield n.children
         elif n.spelling == "operator," and not (parent is not None and parent.spelling == "operator,"):
-            args = comma_items(ctx, n) or []
-        else:
-            continue
+            yield comma_items(ctx, n) or []
+
+
+def gen_swap_arguments(ctx, rule):
+    for args in argument_lists(ctx):
         for i in range(len(args)):
             for j in range(i + 1, len(args)):
                 x, y = args[i], args[j]
@@ -528,13 +534,11 @@ def gen_drop_condition_part(ctx, rule):
 
 
 DYNAMIC_VECTOR = re.compile(r"^Eigen::Matrix<double, -1, 1(, 0(, -1, 1)?)?>$")
-STATEMENT_PARENTS = ("COMPOUND_STMT", "FOR_STMT", "IF_STMT", "WHILE_STMT")
 
 
 def statements(ctx):
     """The simple statements of the functions (not blocks, loops or ifs themselves)."""
-    return [n for n in ctx.nodes if n.parent is not None and n.parent.kind in STATEMENT_PARENTS
-            and n.kind not in STATEMENT_PARENTS and not n.kind.endswith("_REF")]
+    return [n for n in ctx.nodes if ctx.src.is_statement(n) and not n.kind.endswith("_REF")]
 
 
 def coordinate_subscript(ctx, n):
@@ -575,12 +579,9 @@ def whole_vector_splices(ctx, stmt):
     return sorted(out)
 
 
-def spliced(text, start, splices):
-    out, at = [], start
-    for a, b, t in splices:
-        out += [text[at:a], t]
-        at = b
-    return "".join(out), at
+def spliced(ctx, start, end, splices):
+    """The text from start to end with the splices (offsets into the file) applied."""
+    return splice(ctx.src.text[start:end], [(a - start, b - start, t) for a, b, t in splices])
 
 
 def gen_whole_vector(ctx, rule):
@@ -595,12 +596,12 @@ def gen_whole_vector(ctx, rule):
             splices = whole_vector_splices(ctx, stmt)
             if splices:
                 found.append((stmt, splices))
-                body, at = spliced(ctx.src.text, stmt.start, splices)
-                yield stmt.start, stmt.end, body + ctx.src.text[at:stmt.end]
+                yield stmt.start, stmt.end, spliced(ctx, stmt.start, stmt.end, splices)
         if len(found) > 1:
             first, last = found[0][0], found[-1][0]
-            body, at = spliced(ctx.src.text, first.start, [x for _, sp in found for x in sp])
-            yield first.start, last.end, body + ctx.src.text[at:last.end], (first.start, first.end)
+            yield (first.start, last.end,
+                   spliced(ctx, first.start, last.end, [x for _, sp in found for x in sp]),
+                   (first.start, first.end))
 
 
 def gen_coordinate_loop(ctx, rule):
@@ -622,13 +623,13 @@ def gen_coordinate_loop(ctx, rule):
                         and index_position(ctx, n) and not in_sum(ctx, n):
                     splices.append((n.start, n.end, f"{ctx.text(n)} + {c}"))
             if splices:
-                body, at = spliced(ctx.src.text, stmt.start, sorted(set(splices)))
                 a, b = statement_range(ctx, stmt)
-                yield a, b, (f"for (int {c} = 0; {c} < {s}; ++{c}) " + body +
-                             ctx.src.text[at:b]), (stmt.start, stmt.end)
+                yield a, b, (f"for (int {c} = 0; {c} < {s}; ++{c}) " +
+                             spliced(ctx, a, b, set(splices))), (stmt.start, stmt.end)
 
 
 def in_sum(ctx, n):
+    """True when n is an operand of a sum or a difference."""
     p = outer(n).parent
     pp = operator_parts(ctx, p) if p is not None else None
     return bool(pp and pp[0] in ("+", "-") and len(pp[3]) == 2)
@@ -640,13 +641,7 @@ SUBSCRIPT_01 = re.compile(r"(?<=[\[(])\s*([01])\s*(?=[\])])")
 def gen_state_order(ctx, rule):
     """A pair built from y[0] and y[1] the other way round (the state read as (q, v) where it
     is (v, q)): the two entries swapped and each y[0] <-> y[1]."""
-    for n in ctx.exprs():
-        if n.kind == "CALL_EXPR" and not n.spelling.startswith("operator"):
-            args = call_arguments(ctx, n)
-        elif n.kind == "INIT_LIST_EXPR":
-            args = n.children
-        else:
-            continue
+    for args in argument_lists(ctx):
         if len(args) != 2 or args[0].type != args[1].type:
             continue
         x, y = (ctx.text(a) for a in args)
@@ -664,13 +659,9 @@ def gen_unread_parameter(ctx, rule):
     for f in ctx.functions:
         if not f.header_declared:
             continue
-        used = {n.spelling for n in ctx.nodes if n.function is f and n.kind == "DECL_REF_EXPR"}
-        for i, (name, type_) in enumerate(f.params):
-            if name and name in used:
-                continue
-            contract = f.contract_names[i] if i < len(f.contract_names) else ""
-            b = name or contract
-            if not b or not FLOATISH.search(type_) or "Workspace" in type_:
+        for i, name, contract in ctx.src.unread_parameters(f):
+            b, type_ = name or contract, f.params[i][1]
+            if not b or not FLOATISH.search(type_):
                 continue
             declarator = f.arguments[i].extent.end.offset
             for n in term_positions(ctx):
@@ -847,8 +838,7 @@ def index_position(ctx, n):
     """True when n is an argument of a call or a subscript (where an index goes), or a term
     of a sum that is."""
     p = outer(n).parent
-    pp = operator_parts(ctx, p) if p is not None else None
-    if pp and pp[0] in ("+", "-") and len(pp[3]) == 2:
+    if in_sum(ctx, n):
         p = outer(p).parent
     return p is not None and (p.kind == "CALL_EXPR" or p.kind == "ARRAY_SUBSCRIPT_EXPR") and \
         not (operator_parts(ctx, p) and operator_parts(ctx, p)[0] in ARITH)

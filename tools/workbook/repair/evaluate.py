@@ -16,8 +16,10 @@
   tests' gaps, are listed with whether a hidden test kills them and, when the random inputs
   tell them apart, the first input that does."""
 import difflib
+import os
 import re
 import statistics
+import subprocess
 import time
 from pathlib import Path
 
@@ -93,7 +95,6 @@ def same_observations(exe_path, variant, tests):
     """Does copy `variant` observe exactly what copy 0 (the reference) observes on every check
     of these tests? Then no input the tests use tells the two apart: equivalent, by
     differential testing on the tests' own inputs (which cover the exercise's input classes)."""
-    import os
     for t in tests:
         runs = []
         for k in (0, variant):
@@ -123,8 +124,6 @@ RANDOM_CALLS = 200
 def random_results(exe_path, variant, exercise):
     """[(numbers, input text)] of the chapter's equivalence program for copy `variant` of the
     exercise, or None when the program has no random inputs for it."""
-    import os
-    import subprocess
     env = dict(os.environ, WB_REPAIR_VARIANT=str(variant))
     try:
         r = subprocess.run([str(exe_path), "--exercise", exercise, "--count", str(RANDOM_CALLS)],

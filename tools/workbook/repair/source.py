@@ -116,6 +116,12 @@ class Source:
     STATEMENT_PARENTS = ("COMPOUND_STMT", "FOR_STMT", "IF_STMT", "WHILE_STMT", "CXX_FOR_RANGE_STMT")
     WRITES = ("=", "+=", "-=", "*=", "/=", "<<", ".", "[", "(", "++", "--")
 
+    def is_statement(self, n):
+        """True for a simple statement (or a loop's or an if's head): a node whose parent is a
+        block, a loop or an if and which is none of those itself."""
+        return n.parent is not None and n.parent.kind in self.STATEMENT_PARENTS and \
+            n.kind not in self.STATEMENT_PARENTS
+
     def written_at(self, function, name, before, follow=True):
         """The lines of `function`, before offset `before`, that give the local variable `name`
         its value: its declaration, the statements that begin with it (name = ..., name +=,
@@ -132,8 +138,7 @@ class Source:
                 after = [t[2] for t in self.tokens_in(n.start, n.end) if t[0] >= n.cursor.location.offset]
                 if "=" in after or "{" in after:   # a value given, not only a size (K(3n, 3n))
                     lines.add(self.line_of(n.start))
-            elif n.parent is not None and n.parent.kind in self.STATEMENT_PARENTS and \
-                    n.kind not in self.STATEMENT_PARENTS + ("DECL_STMT",) and n.end <= before:
+            elif self.is_statement(n) and n.kind != "DECL_STMT" and n.end <= before:
                 toks = self.tokens_in(n.start, n.end)
                 if len(toks) > 1 and toks[0][2] == name and toks[1][2] in self.WRITES:
                     lines.add(self.line_of(n.start))
@@ -143,18 +148,20 @@ class Source:
             lines |= self.written_at(function, other, before, follow=False)
         return lines
 
+    def unread_parameters(self, function):
+        """[(index, name in the file or '' when unnamed, the header's name)] of the parameters
+        the function never reads (the student may rename or leave one unnamed)."""
+        used = {n.spelling for n in self.nodes if n.function is function and n.kind == "DECL_REF_EXPR"}
+        names = function.contract_names
+        return [(i, name, names[i] if i < len(names) and names[i] else name)
+                for i, (name, _) in enumerate(function.params) if not name or name not in used]
+
     def unused_parameters(self, function):
         """[(contract name, type, line)] of the parameters the function never reads (unnamed
-        ones included); the contract name is the header's (the student may rename)."""
-        used = {n.spelling for n in self.nodes if n.function is function and n.kind == "DECL_REF_EXPR"}
-        out = []
-        for i, (name, _) in enumerate(function.params):
-            if not name or name not in used:
-                names = function.contract_names
-                a = function.arguments[i]
-                out.append((names[i] if i < len(names) and names[i] else name or f"#{i + 1}",
-                            a.type.spelling, self.line_of(a.extent.start.offset)))
-        return out
+        ones included)."""
+        return [(contract or f"#{i + 1}", function.arguments[i].type.spelling,
+                 self.line_of(function.arguments[i].extent.start.offset))
+                for i, _, contract in self.unread_parameters(function)]
 
     def in_main(self, cursor):
         f = cursor.location.file
