@@ -166,10 +166,11 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
     out = {}
     for e in exercises:
         path = ROOT / "solutions" / chapter.name / e.file
-        tests = public_tests(build_dir, chapter, e.name)
         program = f"test_{chapter.name}_reference"
-        everything = [t.name for t in runner.manifest(Path(build_dir) / program)
-                      if t.exercise == e.name]
+        own = [t for t in runner.manifest(Path(build_dir) / program) if t.exercise == e.name]
+        runner_tests = [t for t in own if not t.hidden]
+        tests = [t.name for t in runner_tests]
+        hidden = [t.name for t in own if t.hidden]
         builder = batch.Builder(build_dir, path, program, Path(build_dir) / "repair" / "mut" / e.name,
                                 chapter.folder / e.file)   # compiled as a student's file is
         equivalence = f"equivalence_{chapter.name}" if (
@@ -178,7 +179,6 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
         generated = edits.generate(src, edits.rules((extra_rules or {}).get(e.name, [])))
         start = time.monotonic()
         killed, survivors, broken = 0, [], 0
-        runner_tests = [t for t in runner.manifest(Path(build_dir) / program) if t.name in tests]
         chunk_list = list(search.chunks([(g,) for g in generated], search.CHUNK))
         for chunk, built in search.prebuilt(builder, src, chunk_list, float("inf")):
             if built is None:
@@ -191,7 +191,6 @@ def mutation_score(chapter, build_dir, exercises, extra_rules=None):
                 if failed:
                     killed += 1
                     continue
-                hidden = sorted(set(everything) - set(tests))
                 _, hfailed = batch.run_tests(exe_path, k, hidden, 20) if hidden else (set(), set())
                 g = chunk[k - 1][0]
                 alike = same_observations(exe_path, k, runner_tests)
