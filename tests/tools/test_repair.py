@@ -147,7 +147,7 @@ double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g) 
   return m * std::fabs(g.dot(x));
 }
 }  // namespace wb
-""", "abs_hides_the_sign", "-(g.dot(x))"),
+""", "abs_hides_the_sign", "-g.dot(x)"),
     ("01", "force", """#include "spring_1d.h"
 namespace wb {
 double force(const Spring1D& s, double q) {
@@ -195,6 +195,25 @@ VectorXd full_coordinates(const VectorXd& q_hat, const Eigen::SparseMatrix<doubl
 }
 }  // namespace wb
 """, "parameter_unread", "free_part + b"),
+    ("06", "mass_matrix", """#include "assembly.h"
+namespace wb {
+Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m) {
+  const Eigen::Index n = m.size();
+  Eigen::SparseMatrix<double> M(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) M.insert(i, i) = m(i);
+  return M;
+}
+}  // namespace wb
+""", "sizes_per_vertex", "3 * n, 3 * n);\n  for (Eigen::Index i = 0; i < n; ++i) "
+     "for (int c = 0; c < 3; ++c) M.insert(3 * i + c, 3 * i + c) = m(i);"),
+    ("02", "vector_field", """#include "phase_space.h"
+namespace wb {
+Vector2d vector_field(const Spring1D& s, const Vector2d& y) {
+  const Vector2d f = phase_rhs(s, y);
+  return 1.0 / s.m * f;
+}
+}  // namespace wb
+""", "factor_on_both_entries", "f.cwiseProduct(Eigen::Vector2d(1.0 / s.m, 1))"),
 ]
 
 
@@ -202,7 +221,8 @@ VectorXd full_coordinates(const VectorXd& q_hat, const Eigen::SparseMatrix<doubl
 class Rules(unittest.TestCase):
     """The error model's rules (an angle's quadrant, a projection's other part, an absolute
     value, a condition's extra part, one coordinate for all, the coordinates' loop, the state's
-    order, a parameter never read) on wrong bodies of our own, none a catalogued mutant: each
+    order, a parameter never read, sizes per vertex, a factor on both entries of (q, v)) on
+    wrong bodies of our own, none a catalogued mutant: each
     makes the edit that repairs it."""
 
     def test_each_rule_makes_its_repair(self):

@@ -156,10 +156,12 @@ def is_integer(n):
 
 
 def simple(ctx, n):
-    """The node's text, parenthesised unless it is one token or already parenthesised."""
+    """The node's text, parenthesised unless it is one token, a call or already parenthesised."""
     t = ctx.text(n)
+    call = re.fullmatch(r"[\w.:]+\((.*)\)", t, re.S)   # f(a, b), m.size(): binds tightest
     if re.fullmatch(r"[\w.]+(\[\w+\])?", t) or (t.startswith("(") and t.endswith(")")
-                                                  and balanced(t[1:-1])):
+                                                  and balanced(t[1:-1])) or \
+            (call and balanced(call.group(1))):
         return t
     return f"({t})"
 
@@ -604,13 +606,18 @@ def gen_whole_vector(ctx, rule):
                    (first.start, first.end))
 
 
+def coordinate_name(ctx, f):
+    """A name for a loop over the coordinates that f does not use yet."""
+    names = {n.spelling for n in ctx.nodes if n.function is f and n.spelling}
+    return next(x for x in ("c", "d", "coord", "axis", "cc") if x not in names)
+
+
 def gen_coordinate_loop(ctx, rule):
     """A statement that writes one entry per vertex at 3 i where a vertex has three (x, y, z):
     the statement in a loop over the coordinates c, with 3 i + c."""
     s = str(rule.get("stride", 3))
     for f in ctx.functions:
-        names = {n.spelling for n in ctx.nodes if n.function is f and n.spelling}
-        c = next(x for x in ("c", "d", "coord", "axis", "cc") if x not in names)
+        c = coordinate_name(ctx, f)
         for stmt in statements(ctx):
             if stmt.function is not f or stmt.kind in ("DECL_STMT", "RETURN_STMT"):
                 continue
@@ -628,6 +635,78 @@ def gen_coordinate_loop(ctx, rule):
                              spliced(ctx, a, b, set(splices))), (stmt.start, stmt.end)
 
 
+WRITES = {"emplace_back", "push_back", "Triplet", "insert", "coeffRef"}   # where entries go
+SIZED = re.compile(r"^Eigen::(SparseMatrix<|Matrix<double, -1, )")
+SIZERS = {"resize", "setZero", "Zero", "conservativeResize"}
+
+
+def size_splices(ctx, f, s):
+    """3 n for each size n given to a dynamic matrix or vector of f (its constructor,
+    resize, setZero, Zero), unless already a multiple of s or a literal."""
+    out = []
+    for n in ctx.nodes:
+        if n.function is not f or n.kind != "CALL_EXPR":
+            continue
+        made = n.parent is not None and n.parent.kind == "VAR_DECL" and SIZED.match(n.type)
+        if not (made or n.spelling in SIZERS):
+            continue
+        for a in call_arguments(ctx, n):
+            t = ctx.text(a).strip()
+            if is_integer(inner(a)) and inner(a).kind != "INTEGER_LITERAL" and \
+                    not t.startswith(f"{s} *"):
+                out.append((a.start, a.end, f"{s} * {simple(ctx, a)}"))
+    return out
+
+
+def vertex_index_writes(ctx, stmt):
+    """The plain integer variables (i, not 3 i + c) that a statement uses as the row or the
+    column of an entry it writes: a triplet's, insert's, coeffRef's or a matrix's A(i, j)."""
+    out = []
+    for n in ctx.nodes:
+        if not (stmt.start <= n.start and n.end <= stmt.end) or n.kind != "CALL_EXPR":
+            continue
+        obj = inner(n.children[0]) if n.children else None
+        matrix = n.spelling == "operator()" and obj is not None and assigned(ctx, n) and \
+            re.match(r"^Eigen::(SparseMatrix<|Matrix<double, (-1|\d+), (-1|[2-9]\d*),)", obj.type)
+        if n.spelling not in WRITES and not matrix:
+            continue
+        args = [inner(a) for a in call_arguments(ctx, n)]
+        index = [a for a in args[:2] if a.kind == "DECL_REF_EXPR" and is_integer(a)]
+        if len(index) == len(args[:2]) == 2 or (len(index) == 2 and n.spelling in WRITES):
+            out += index
+    return out
+
+
+def assigned(ctx, n):
+    """True when n is the left-hand side of an assignment (A(i, j) = x, A(i, j) += x)."""
+    p = outer(n).parent
+    parts = operator_parts(ctx, p) if p is not None else None
+    return bool(parts and parts[0] in ASSIGN and len(parts[3]) == 2 and
+                inner(parts[3][0]).start == n.start and inner(parts[3][0]).end == n.end)
+
+
+def gen_per_coordinate(ctx, rule):
+    """A function that builds a matrix with one row per vertex where a vertex has three
+    coordinates: every size n given as 3 n and every entry written at (i, j) written at
+    (3 i + c, 3 j + c) in a loop over the coordinates c, in one change."""
+    s = str(rule.get("stride", 3))
+    for f in ctx.functions:
+        sizes = size_splices(ctx, f, s)
+        c = coordinate_name(ctx, f)
+        wrapped = []
+        for stmt in statements(ctx):
+            index = vertex_index_writes(ctx, stmt) if stmt.function is f else []
+            if index and stmt.kind not in ("DECL_STMT", "RETURN_STMT"):
+                a, b = statement_range(ctx, stmt)
+                inside = [(n.start, n.end, f"{s} * {ctx.text(n)} + {c}") for n in index]
+                wrapped.append((a, b, f"for (int {c} = 0; {c} < {s}; ++{c}) " +
+                                spliced(ctx, a, b, inside)))
+        if sizes and wrapped:
+            every = sorted(sizes + wrapped)
+            start, end = every[0][0], max(x[1] for x in every)
+            yield start, end, spliced(ctx, start, end, every), wrapped[0][:2]
+
+
 def in_sum(ctx, n):
     """True when n is an operand of a sum or a difference."""
     p = outer(n).parent
@@ -636,6 +715,26 @@ def in_sum(ctx, n):
 
 
 SUBSCRIPT_01 = re.compile(r"(?<=[\[(])\s*([01])\s*(?=[\])])")
+
+
+PAIR = re.compile(r"^Eigen::Matrix<double, 2, 1\b")
+
+
+def gen_one_entry_scaled(ctx, rule):
+    """A (q, v) pair multiplied or divided as a whole by a scalar that belongs to one of its
+    entries (the velocity row divided by the mass, the position row left alone): the factor
+    on one entry, then on the other."""
+    for n in ctx.exprs():
+        p = operator_parts(ctx, n)
+        if not p or p[0] not in ("*", "/") or len(p[3]) != 2:
+            continue
+        x, y = p[3]
+        method = "cwiseQuotient" if p[0] == "/" else "cwiseProduct"
+        for pair, factor in ([(x, y)] if p[0] == "/" else [(x, y), (y, x)]):
+            if PAIR.match(inner(pair).type) and is_scalar(inner(factor)):
+                t = ctx.text(factor)
+                for entries in (f"1, {t}", f"{t}, 1"):
+                    yield n.start, n.end, f"{simple(ctx, pair)}.{method}(Eigen::Vector2d({entries}))"
 
 
 def gen_state_order(ctx, rule):
@@ -979,5 +1078,6 @@ GENERATORS = {
     "drop_statement": gen_drop_statement, "drop_static": gen_drop_static,
     "drop_condition_part": gen_drop_condition_part, "whole_vector": gen_whole_vector,
     "coordinate_loop": gen_coordinate_loop, "state_order": gen_state_order,
-    "unread_parameter": gen_unread_parameter,
+    "unread_parameter": gen_unread_parameter, "per_coordinate": gen_per_coordinate,
+    "one_entry_scaled": gen_one_entry_scaled,
 }
