@@ -356,7 +356,7 @@ def gen_literal(ctx, rule):
                 v = float(t.rstrip("fFlL"))
             except ValueError:
                 continue
-            for w in sorted({2 * v, v / 2, 1.0} - {v}):
+            for w in sorted({2 * v, v / 2, 1.0, 0.5} - {v}):   # 0.5: a weight of an average
                 yield n.start, n.end, repr(w)
 
 

@@ -4,7 +4,7 @@ line shown is the student's own, edited; nothing of the reference."""
 from pathlib import Path
 
 from ..common import ROOT, say
-from . import search
+from . import batch, search
 
 BUDGET = 60.0
 
@@ -91,35 +91,55 @@ def unused(src, exercise):
 
 
 def describe(src, repair, display, show):
-    out = []
+    """The lines of one repair: a block per line it changes (two numbers of one formula are
+    one block, with a caret under each)."""
+    groups = {}
     for e in repair.edits:
-        s0, s1 = e.span or (e.start, e.end)
-        line = src.line_of(s0)
+        groups.setdefault(src.line_of((e.span or (e.start, e.end))[0]), []).append(e)
+    out = []
+    for line, group in sorted(groups.items()):
+        s0 = (group[0].span or (group[0].start, group[0].end))[0]
+        first = src.text.rfind("\n", 0, s0) + 1
         text = src.line_text(s0)
-        col = s0 - (src.text.rfind("\n", 0, s0) + 1)
         eol = src.text.find("\n", s0)
-        width = max(1, min(s1, eol if 0 <= eol < s1 else s1) - s0)
-        expr = " ".join(src.text[s0:s1].split())
-        out.append(f"  where: {display}:{line}, in `{shorten(expr)}`")
+        marks = [" "] * len(text.rstrip())
+        for e in group:
+            a, b = e.span or (e.start, e.end)
+            for i in range(a - first, max(a - first + 1, min(b, eol if 0 <= eol < b else b) - first)):
+                if 0 <= i < len(marks):
+                    marks[i] = "^"
+        exprs = " and ".join(f"`{shorten(' '.join(src.text[slice(*(e.span or (e.start, e.end)))].split()))}`"
+                             for e in group)
+        out.append(f"  where: {display}:{line}, in {exprs}")
         out.append(f"         {text.rstrip()}")
-        out.append(f"         {' ' * col}{'^' * width}")
-        out.append(f"  what:  {e.kind}")
-        name = src.text[e.start:e.end]
-        if name in repair.computed:
-            at = repair.computed[name]
-            out.append(f"  note:  this changes {name} as a whole, after it is computed; {name} is "
-                       f"computed at line{'s' if len(at) > 1 else ''} "
-                       f"{', '.join(map(str, at))}: the slip is likely there")
+        out.append(f"         {''.join(marks).rstrip()}")
+        out.append(f"  what:  {'; '.join(dict.fromkeys(e.kind for e in group))}")
+        for e in group:
+            name = src.text[e.start:e.end]
+            if name in repair.computed:
+                at = repair.computed[name]
+                out.append(f"  note:  this changes {name} as a whole, after it is computed; {name} "
+                           f"is computed at line{'s' if len(at) > 1 else ''} "
+                           f"{', '.join(map(str, at))}: the slip is likely there")
         if show:
-            first = src.text.rfind("\n", 0, e.start) + 1
-            last = src.text.find("\n", max(e.end - 1, e.start))
-            last = len(src.text) if last < 0 else last
-            before = src.text[first:last]
-            after = src.text[first:e.start] + e.text + src.text[e.end:last]
-            for sign, block in (("-", before), ("+", after)):
-                for i, l in enumerate(block.strip().splitlines() or [""]):
-                    head = "  change:" if sign == "-" and i == 0 else "         "
-                    out.append(f"{head} {sign if i == 0 else ' '} {l.strip()}")
+            out += changed_lines(src, group)
+    return out
+
+
+def changed_lines(src, group):
+    """- the lines the edits of a group touch, + the same lines edited."""
+    lo = min(e.start for e in group)
+    hi = max(max(e.end - 1, e.start) for e in group)
+    first = src.text.rfind("\n", 0, lo) + 1
+    last = src.text.find("\n", hi)
+    last = len(src.text) if last < 0 else last
+    before = src.text[first:last]
+    after = batch.splice(before, [(e.start - first, e.end - first, e.text) for e in group])
+    out = []
+    for sign, block in (("-", before), ("+", after)):
+        for i, l in enumerate(block.strip().splitlines() or [""]):
+            head = "  change:" if sign == "-" and i == 0 else "         "
+            out.append(f"{head} {sign if i == 0 else ' '} {l.strip()}")
     return out
 
 

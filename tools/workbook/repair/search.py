@@ -191,7 +191,38 @@ def pair_candidates(singles, improvers, src=None, limit=600):
     orders = [e for e in singles if e.rule == "arguments_swapped"]   # a transpose: the entries'
     same += pairs(itertools.combinations(orders, 2))                  # indices and the size
     mixed = pairs((imp, e) for (imp,) in improvers for e in singles)
-    return (same + mixed)[:limit]
+    return (same + formula_numbers(src, singles, seen) + mixed)[:limit]
+
+
+def formula_numbers(src, singles, seen):
+    """Two numbers of one statement changed (a formula's weights misremembered: 1 and 0 for
+    1/2 and 1/2), with the same two changes on each line of the same shape (the q and the v
+    line of an update): two or four edits."""
+    if src is None:
+        return []
+    numbers = [e for e in singles if e.rule == "literal_value"]
+    by_line = {}
+    for e in numbers:
+        by_line.setdefault(src.line_of(e.start), []).append(e)
+    out = []
+    for line, here in sorted(by_line.items()):
+        for a, b in itertools.combinations(here, 2):
+            if a.overlaps(b):
+                continue
+            twins = [[t for t in numbers if t is not e and change_key(t) == change_key(e) and
+                      parallel(src, e, t)] for e in (a, b)]
+            group = [a, b]
+            for ta, tb in itertools.product(*twins):
+                if src.line_of(ta.start) == src.line_of(tb.start) and \
+                        src.line_of(ta.start) > line:
+                    group += [ta, tb]
+                    break
+            key = tuple(sorted((e.start, e.end, e.text) for e in group))
+            if key not in seen:
+                seen.add(key)
+                out.append(tuple(sorted(group, key=lambda e: e.start)))
+    out.sort(key=lambda g: (-len(g), sum(e.cost for e in g)))
+    return out
 
 
 def parallel(src, a, b):
