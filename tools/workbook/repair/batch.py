@@ -13,6 +13,7 @@ import json
 import os
 import re
 import shlex
+import signal
 import subprocess
 import tempfile
 from pathlib import Path
@@ -128,7 +129,10 @@ class Builder:
         are no longer wanted (a repair was found, or the time is up)."""
         self.aborted = True
         for proc in list(self.live):
-            proc.kill()
+            try:   # the whole group: the driver's cc1plus holds the pipes open otherwise
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
     def resume(self):
         self.aborted = False
@@ -154,7 +158,8 @@ class Builder:
         if self.aborted:
             return False, ""
         proc = subprocess.Popen(out, cwd=self.compile_cmd["directory"], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True, errors="replace")
+                                stderr=subprocess.PIPE, text=True, errors="replace",
+                                start_new_session=True)
         self.live.add(proc)
         try:
             _, err = proc.communicate()

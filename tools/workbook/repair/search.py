@@ -90,7 +90,7 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
     singles = [e for e in edits.generate(src, edits.rules(target.extra_rules))
                if not edits.runs_past_the_end(src, e)]
     state = {"tried": 0, "total": len(singles)}
-    deadline = start + budget
+    deadline = start + budget - 1.0   # a second to stop the compiles still running
 
     def tick():
         progress(f"  tried {state['tried']} of {state['total']} candidate changes "
@@ -293,6 +293,9 @@ def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, stat
     rest = sorted(set(target.tests) - failing)
     timeout = state.get("timeout", 20)
 
+    def within(t):   # no run past the search's deadline: the budget is the student's wait
+        return min(t, max(0.5, deadline - time.monotonic()))
+
     def judge(k):
         if time.monotonic() > deadline:
             return k, None
@@ -301,9 +304,9 @@ def run_chunk(built, chunk, target, failing, jobs, with_original, deadline, stat
             r = batch.run_tests(exe_path, 0, target.tests, timeout, fail_fast=False)
             state["timeout"] = max(5.0, 10 * (time.monotonic() - t0))   # a candidate that loops
             return k, r
-        passed, failed = batch.run_tests(exe_path, k, first, timeout, fail_fast=True)
+        passed, failed = batch.run_tests(exe_path, k, first, within(timeout), fail_fast=True)
         if not failed and rest:
-            p2, f2 = batch.run_tests(exe_path, k, rest, timeout, fail_fast=True)
+            p2, f2 = batch.run_tests(exe_path, k, rest, within(timeout), fail_fast=True)
             passed, failed = passed | p2, f2
         return k, (passed, failed)
     out = {}
