@@ -166,7 +166,8 @@ def chunks(items, n):
 def pair_candidates(singles, improvers, src=None, limit=600):
     """Two-edit candidates: first the same change at two places (a variable or an index that
     is wrong twice), two orders of arguments (a matrix built transposed: its entries' indices
-    and its size), then each single that made a failing test pass combined with the others."""
+    and its size), two numbers of one formula (formula_numbers), then each single that made a
+    failing test pass combined with the others."""
     seen = set()
 
     def pairs(combos):
