@@ -130,7 +130,7 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
     progress("", quiet)
     if not quiet and sys.stdout.isatty():
         sys.stdout.write("\r")
-    note = "" if time.monotonic() <= deadline else \
+    note = "" if time.monotonic() <= deadline or state["tried"] >= state["total"] else \
         f"stopped at the time limit ({budget:.0f} s) after {state['tried']} of {state['total']}"
     return finish(src, repairs, state, start, baseline or set(), note)
 
