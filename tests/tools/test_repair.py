@@ -120,6 +120,31 @@ class WholeValue(unittest.TestCase):
         print("\n" + text)
 
 
+@unittest.skipUnless((BUILD / "compile_commands.json").is_file(), "no build folder")
+class OneLineOneBlock(unittest.TestCase):
+    """Two edits of one line (two numbers of a formula) are one block of the feedback: the
+    line once, a caret under each, the line changed once."""
+
+    def test_two_edits_of_a_line_are_one_block(self):
+        if not built(BUILD, "01"):
+            self.skipTest("chapter 01 is not in this build")
+        case = "exact_solution.sign_of_the_sine_term"
+        ch = chapter_of("01")
+        src = parsed(CASES / f"{case}.cpp", ch, ch.exercise("exact_solution"))
+        line = "const double q = y0.q * std::cos(phase) - y0.v / omega * std::sin(phase);"
+        at = src.text.index(line)
+        cos, sin = at + line.index("cos"), at + line.index("sin")
+        pair = tuple(edits.Edit(x, x + 3, y, "variable", "this function", 2, src.text[x:x + 3])
+                     for x, y in ((cos, "sin"), (sin, "cos")))
+        result = search.Result([search.Repair(pair, (12,))], 2, 2, 1.0, set(), "", src)
+        text = feedback.lines(result, f"tests/tools/repairs/{case}.cpp", show=True)
+        self.assertEqual(sum(l.startswith("  where:") for l in text), 1, "\n".join(text))
+        self.assertIn("in `cos` and `sin`", text[1])
+        self.assertEqual(text[3].count("^^^"), 2, text[3])
+        self.assertIn("(each of the 2 marked)", text[4])
+        self.assertIn("y0.q * std::sin(phase) - y0.v / omega * std::cos(phase)", "\n".join(text))
+
+
 RULE_CASES = [   # (chapter, exercise, a wrong body of our own, the rule, the repaired text)
     ("01", "exact_solution", """#include "spring_1d.h"
 #include <cmath>

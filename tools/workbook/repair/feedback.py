@@ -113,7 +113,9 @@ def describe(src, repair, display, show):
         out.append(f"  where: {display}:{line}, in {exprs}")
         out.append(f"         {text.rstrip()}")
         out.append(f"         {''.join(marks).rstrip()}")
-        out.append(f"  what:  {'; '.join(dict.fromkeys(e.kind for e in group))}")
+        kinds = list(dict.fromkeys(e.kind for e in group))
+        each = f" (each of the {len(group)} marked)" if len(kinds) == 1 and len(group) > 1 else ""
+        out.append(f"  what:  {'; '.join(kinds)}{each}")
         for e in group:
             name = src.text[e.start:e.end]
             if name in repair.computed:
