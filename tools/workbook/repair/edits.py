@@ -672,7 +672,7 @@ def vertex_index_writes(ctx, stmt):
             continue
         args = [inner(a) for a in call_arguments(ctx, n)]
         index = [a for a in args[:2] if a.kind == "DECL_REF_EXPR" and is_integer(a)]
-        if len(index) == len(args[:2]) == 2 or (len(index) == 2 and n.spelling in WRITES):
+        if len(index) == 2:   # both the row and the column: an entry per vertex pair
             out += index
     return out
 
