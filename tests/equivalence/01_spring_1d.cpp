@@ -21,11 +21,10 @@ const Register force_("force", of_q(force));
 const Register stiffness_("stiffness", of_q(stiffness));
 const Register exact("exact_solution", [](Draw& d, std::ostream& in, Numbers& out) {
   const Spring1D s = spring(d);
-  const State1D y0{d.either_sign(0, 2), d.either_sign(0, 2)};
+  const State1D y0 = state(d);
   const double t = d.uniform(0, 20);
-  in << text(s) << ", y0 = (" << y0.q << ", " << y0.v << "), t = " << t;
-  const State1D y = exact_solution(s, y0, t);
-  out << y.q << y.v;
+  in << text(s) << ", y0 = " << text(y0) << ", t = " << t;
+  out << exact_solution(s, y0, t);
 });
 
 }  // namespace

@@ -11,11 +11,10 @@ const Register backward("backward_euler_step", step_case(backward_euler_step));
 const Register symplectic("symplectic_euler_step", step_case(symplectic_euler_step));
 const Register backward_1d("backward_euler_1d", [](Draw& d, std::ostream& in, Numbers& out) {
   const Spring1D s = spring(d);
-  const State1D y{d.either_sign(0, 2), d.either_sign(0, 2)};
+  const State1D y = state(d);
   const double dt = d.uniform(0.001, 0.5);
-  in << text(s) << ", q = " << y.q << ", v = " << y.v << ", dt = " << dt;
-  const State1D next = backward_euler_1d(s, y, dt);
-  out << next.q << next.v;
+  in << text(s) << ", (q, v) = " << text(y) << ", dt = " << dt;
+  out << backward_euler_1d(s, y, dt);
 });
 
 }  // namespace

@@ -145,53 +145,45 @@ class OneLineOneBlock(unittest.TestCase):
         self.assertIn("y0.q * std::sin(phase) - y0.v / omega * std::cos(phase)", "\n".join(text))
 
 
+def in_namespace(includes, functions):
+    """A file of the workbook: the includes, then the functions inside namespace wb."""
+    return "".join(f"#include {h}\n" for h in includes) + "namespace wb {\n" + functions + \
+        "}  // namespace wb\n"
+
+
 RULE_CASES = [   # (chapter, exercise, a wrong body of our own, the rule, the repaired text)
-    ("01", "exact_solution", """#include "spring_1d.h"
-#include <cmath>
-namespace wb {
+    ("01", "exact_solution", in_namespace(['"spring_1d.h"', '<cmath>'], """\
 State1D exact_solution(const Spring1D& s, const State1D& y0, double t) {
   const double omega = std::sqrt(s.k / s.m);
   const double amplitude = std::hypot(y0.q, y0.v / omega);
   const double phase = std::atan(y0.v / omega / y0.q);
   return {amplitude * std::cos(omega * t - phase), -amplitude * omega * std::sin(omega * t - phase)};
 }
-}  // namespace wb
-""", "quadrant_lost", "std::atan2(y0.v / omega, y0.q)"),
-    ("07", "pinned_positions", """#include "pins.h"
-namespace wb {
+"""), "quadrant_lost", "std::atan2(y0.v / omega, y0.q)"),
+    ("07", "pinned_positions", in_namespace(['"pins.h"'], """\
 VectorXd pinned_positions(const VectorXd& q, const Eigen::SparseMatrix<double>& P) {
   const VectorXd free_part = P.transpose() * (P * q);
   return free_part;
 }
-}  // namespace wb
-""", "complement_kept", "q - (P.transpose() * (P * q))"),
-    ("05", "gravity_potential_energy", """#include "springs_3d.h"
-#include <cmath>
-namespace wb {
+"""), "complement_kept", "q - (P.transpose() * (P * q))"),
+    ("05", "gravity_potential_energy", in_namespace(['"springs_3d.h"', '<cmath>'], """\
 double gravity_potential_energy(const Vector3d& x, double m, const Vector3d& g) {
   return m * std::fabs(g.dot(x));
 }
-}  // namespace wb
-""", "abs_hides_the_sign", "-g.dot(x)"),
-    ("01", "force", """#include "spring_1d.h"
-namespace wb {
+"""), "abs_hides_the_sign", "-g.dot(x)"),
+    ("01", "force", in_namespace(['"spring_1d.h"'], """\
 double force(const Spring1D& s, double q) {
   return q > 0 && s.k > 0 ? -s.k * q : 0.0;   // no force for q < 0: a test too many
 }
-}  // namespace wb
-""", "condition_part_extra", "s.k > 0"),
-    ("03", "forward_euler_step", """#include "euler.h"
-namespace wb {
+"""), "condition_part_extra", "s.k > 0"),
+    ("03", "forward_euler_step", in_namespace(['"euler.h"'], """\
 void forward_euler_step(const Dynamics& d, double dt, State& y, Workspace& w) {
   d.f(y.q, y.v, w.f);
   y.q += dt * y.v;
   y.v += dt * w.f / d.m(0);
 }
-}  // namespace wb
-""", "one_coordinate_for_all", "y.v.array() += dt * w.f.array() / d.m.array()"),
-    ("06", "mass_matrix", """#include "assembly.h"
-#include <vector>
-namespace wb {
+"""), "one_coordinate_for_all", "y.v.array() += dt * w.f.array() / d.m.array()"),
+    ("06", "mass_matrix", in_namespace(['"assembly.h"', '<vector>'], """\
 Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m) {
   std::vector<Eigen::Triplet<double>> entries;
   for (Eigen::Index i = 0; i < m.size(); ++i) {
@@ -201,44 +193,35 @@ Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m) {
   M.setFromTriplets(entries.begin(), entries.end());
   return M;
 }
-}  // namespace wb
-""", "coordinate_loop_missing",
+"""), "coordinate_loop_missing",
      "for (int c = 0; c < 3; ++c) entries.push_back(Eigen::Triplet<double>(3 * i + c, 3 * i + c, m[i]));"),
-    ("02", "phase_rhs", """#include "phase_space.h"
-namespace wb {
+    ("02", "phase_rhs", in_namespace(['"phase_space.h"'], """\
 Vector2d phase_rhs(const Spring1D& s, const Vector2d& y) {
   return Vector2d(y(1), -s.k * y(0));
 }
-}  // namespace wb
-""", "state_order", "-s.k * y(1), y(0)"),
-    ("07", "full_coordinates", """#include "pins.h"
-namespace wb {
+"""), "state_order", "-s.k * y(1), y(0)"),
+    ("07", "full_coordinates", in_namespace(['"pins.h"'], """\
 VectorXd full_coordinates(const VectorXd& q_hat, const Eigen::SparseMatrix<double>& P,
                           const VectorXd& b) {
   const VectorXd free_part = P.transpose() * q_hat;
   return free_part;
 }
-}  // namespace wb
-""", "parameter_unread", "free_part + b"),
-    ("06", "mass_matrix", """#include "assembly.h"
-namespace wb {
+"""), "parameter_unread", "free_part + b"),
+    ("06", "mass_matrix", in_namespace(['"assembly.h"'], """\
 Eigen::SparseMatrix<double> mass_matrix(const VectorXd& m) {
   const Eigen::Index n = m.size();
   Eigen::SparseMatrix<double> M(n, n);
   for (Eigen::Index i = 0; i < n; ++i) M.insert(i, i) = m(i);
   return M;
 }
-}  // namespace wb
-""", "sizes_per_vertex", "3 * n, 3 * n);\n  for (Eigen::Index i = 0; i < n; ++i) "
+"""), "sizes_per_vertex", "3 * n, 3 * n);\n  for (Eigen::Index i = 0; i < n; ++i) "
      "for (int c = 0; c < 3; ++c) M.insert(3 * i + c, 3 * i + c) = m(i);"),
-    ("02", "vector_field", """#include "phase_space.h"
-namespace wb {
+    ("02", "vector_field", in_namespace(['"phase_space.h"'], """\
 Vector2d vector_field(const Spring1D& s, const Vector2d& y) {
   const Vector2d f = phase_rhs(s, y);
   return 1.0 / s.m * f;
 }
-}  // namespace wb
-""", "factor_on_both_entries", "f.cwiseProduct(Eigen::Vector2d(1.0 / s.m, 1))"),
+"""), "factor_on_both_entries", "f.cwiseProduct(Eigen::Vector2d(1.0 / s.m, 1))"),
 ]
 
 

@@ -37,6 +37,11 @@ class Edit:
     def overlaps(self, other):
         return self.start < other.end and other.start < self.end
 
+    @property
+    def shown(self):
+        """(start, end) of the expression shown to the student."""
+        return self.span or (self.start, self.end)
+
 
 PAST_THE_END = re.compile(r"(<\s*[\w.\[\]()]+\.(size|rows|cols)\(\)\s*\+\s*\d+"
                           r"|<=\s*[\w.\[\]()]+\.(size|rows|cols)\(\))\s*;")
@@ -145,6 +150,12 @@ def operator_parts(ctx, n, shifts=False):
         if len(opnode) == 1 and 1 <= len(operands) <= 2:
             return op, opnode[0].start, opnode[0].end, operands
     return None
+
+
+def is_matrix(type_):
+    """True for a matrix type (sparse, or dense with other than one column), not a vector."""
+    return "SparseMatrix" in type_ or bool(re.search(r"Matrix<[^,]+, -?\d+, -?\d+", type_)) \
+        and not re.search(r"Matrix<[^,]+, -?\d+, 1\b", type_)
 
 
 def is_floatish(n):
@@ -543,6 +554,11 @@ def statements(ctx):
     return [n for n in ctx.nodes if ctx.src.is_statement(n) and not n.kind.endswith("_REF")]
 
 
+def nodes_in(ctx, stmt):
+    """The nodes within a statement's extent."""
+    return [n for n in ctx.nodes if stmt.start <= n.start and n.end <= stmt.end]
+
+
 def coordinate_subscript(ctx, n):
     """(the vector's node, the literal) for v[c] or v(c) of a dynamic-size vector and a literal
     c, else None."""
@@ -560,7 +576,7 @@ def whole_vector_splices(ctx, stmt):
     """The splices that make a statement about one coordinate (y.v[0] += dt * f[0] / m[0]) one
     about every coordinate (y.v.array() += dt * f.array() / m.array()), or None when it reads
     no coordinate, reads two different ones, or also indexes with a variable."""
-    inside = [n for n in ctx.nodes if stmt.start <= n.start and n.end <= stmt.end]
+    inside = nodes_in(ctx, stmt)
     subs = [(n, coordinate_subscript(ctx, n)) for n in inside
             if n.kind == "CALL_EXPR" and n.spelling in ("operator[]", "operator()")]
     if not subs or any(c is None and DYNAMIC_VECTOR.match(inner(n.children[0]).type)
@@ -612,27 +628,33 @@ def coordinate_name(ctx, f):
     return next(x for x in ("c", "d", "coord", "axis", "cc") if x not in names)
 
 
+def loop_statements(ctx, f):
+    """The statements of f that a loop may wrap (not declarations, not returns)."""
+    return [st for st in statements(ctx) if st.function is f and
+            st.kind not in ("DECL_STMT", "RETURN_STMT")]
+
+
+def in_coordinate_loop(ctx, stmt, c, s, splices):
+    """(start, end, text): the statement, with the splices, in a loop over the coordinates c."""
+    a, b = statement_range(ctx, stmt)
+    return a, b, f"for (int {c} = 0; {c} < {s}; ++{c}) " + spliced(ctx, a, b, set(splices))
+
+
 def gen_coordinate_loop(ctx, rule):
     """A statement that writes one entry per vertex at 3 i where a vertex has three (x, y, z):
     the statement in a loop over the coordinates c, with 3 i + c."""
     s = str(rule.get("stride", 3))
     for f in ctx.functions:
         c = coordinate_name(ctx, f)
-        for stmt in statements(ctx):
-            if stmt.function is not f or stmt.kind in ("DECL_STMT", "RETURN_STMT"):
-                continue
+        for stmt in loop_statements(ctx, f):
             splices = []
-            for n in ctx.nodes:
-                if not (stmt.start <= n.start and n.end <= stmt.end) or not is_integer(n):
-                    continue
-                p = operator_parts(ctx, n)
+            for n in nodes_in(ctx, stmt):
+                p = operator_parts(ctx, n) if is_integer(n) else None
                 if p and p[0] == "*" and len(p[3]) == 2 and ctx.text(p[3][0]).strip() == s \
                         and index_position(ctx, n) and not in_sum(ctx, n):
                     splices.append((n.start, n.end, f"{ctx.text(n)} + {c}"))
             if splices:
-                a, b = statement_range(ctx, stmt)
-                yield a, b, (f"for (int {c} = 0; {c} < {s}; ++{c}) " +
-                             spliced(ctx, a, b, set(splices))), (stmt.start, stmt.end)
+                yield in_coordinate_loop(ctx, stmt, c, s, splices) + ((stmt.start, stmt.end),)
 
 
 WRITES = {"emplace_back", "push_back", "Triplet", "insert", "coeffRef"}   # where entries go
@@ -662,12 +684,12 @@ def vertex_index_writes(ctx, stmt):
     """The plain integer variables (i, not 3 i + c) that a statement uses as the row or the
     column of an entry it writes: a triplet's, insert's, coeffRef's or a matrix's A(i, j)."""
     out = []
-    for n in ctx.nodes:
-        if not (stmt.start <= n.start and n.end <= stmt.end) or n.kind != "CALL_EXPR":
+    for n in nodes_in(ctx, stmt):
+        if n.kind != "CALL_EXPR":
             continue
         obj = inner(n.children[0]) if n.children else None
         matrix = n.spelling == "operator()" and obj is not None and assigned(ctx, n) and \
-            re.match(r"^Eigen::(SparseMatrix<|Matrix<double, (-1|\d+), (-1|[2-9]\d*),)", obj.type)
+            is_matrix(obj.type)
         if n.spelling not in WRITES and not matrix:
             continue
         args = [inner(a) for a in call_arguments(ctx, n)]
@@ -694,13 +716,11 @@ def gen_per_coordinate(ctx, rule):
         sizes = size_splices(ctx, f, s)
         c = coordinate_name(ctx, f)
         wrapped = []
-        for stmt in statements(ctx):
-            index = vertex_index_writes(ctx, stmt) if stmt.function is f else []
-            if index and stmt.kind not in ("DECL_STMT", "RETURN_STMT"):
-                a, b = statement_range(ctx, stmt)
-                inside = [(n.start, n.end, f"{s} * {ctx.text(n)} + {c}") for n in index]
-                wrapped.append((a, b, f"for (int {c} = 0; {c} < {s}; ++{c}) " +
-                                spliced(ctx, a, b, inside)))
+        for stmt in loop_statements(ctx, f):
+            index = vertex_index_writes(ctx, stmt)
+            if index:
+                wrapped.append(in_coordinate_loop(ctx, stmt, c, s, [
+                    (n.start, n.end, f"{s} * {ctx.text(n)} + {c}") for n in index]))
         if sizes and wrapped:
             every = sorted(sizes + wrapped)
             start, end = every[0][0], max(x[1] for x in every)
@@ -712,9 +732,6 @@ def in_sum(ctx, n):
     p = outer(n).parent
     pp = operator_parts(ctx, p) if p is not None else None
     return bool(pp and pp[0] in ("+", "-") and len(pp[3]) == 2)
-
-
-SUBSCRIPT_01 = re.compile(r"(?<=[\[(])\s*([01])\s*(?=[\])])")
 
 
 PAIR = re.compile(r"^Eigen::Matrix<double, 2, 1\b")
@@ -735,6 +752,9 @@ def gen_one_entry_scaled(ctx, rule):
                 t = ctx.text(factor)
                 for entries in (f"1, {t}", f"{t}, 1"):
                     yield n.start, n.end, f"{simple(ctx, pair)}.{method}(Eigen::Vector2d({entries}))"
+
+
+SUBSCRIPT_01 = re.compile(r"(?<=[\[(])\s*([01])\s*(?=[\])])")
 
 
 def gen_state_order(ctx, rule):
@@ -767,8 +787,7 @@ def gen_unread_parameter(ctx, rule):
                 if n.function is not f or n.start < declarator:
                     continue
                 t = simple(ctx, n)
-                if re.search(r"Matrix<double, -?\d+, -?\d+|SparseMatrix", type_) and \
-                        not re.search(r"Matrix<double, -?\d+, 1\b", type_):
+                if is_matrix(type_):
                     made = [f"{b} * {t}", f"{b}.transpose() * {t}",
                             f"{t} - {b}.transpose() * ({b} * {t})"]
                 else:
@@ -969,9 +988,7 @@ def gen_add_transpose(ctx, rule):
         if p and p[0] == "*" and len(p[3]) == 2:
             for x in p[3]:
                 i = inner(x)
-                if i.kind == "DECL_REF_EXPR" and re.search(r"Matrix<[^,]+, (-1|\d+), (-1|\d+)", i.type) \
-                        and not re.search(r"Matrix<[^,]+, (-1|\d+), 1\b", i.type) or \
-                        (i.kind == "DECL_REF_EXPR" and "SparseMatrix" in i.type):
+                if i.kind == "DECL_REF_EXPR" and is_matrix(i.type):
                     yield x.start, x.end, f"{ctx.text(x)}.transpose()"
 
 

@@ -95,24 +95,16 @@ def describe(src, repair, display, show):
     one block, with a caret under each)."""
     groups = {}
     for e in repair.edits:
-        groups.setdefault(src.line_of((e.span or (e.start, e.end))[0]), []).append(e)
+        groups.setdefault(src.line_of(e.shown[0]), []).append(e)
     out = []
     for line, group in sorted(groups.items()):
-        s0 = (group[0].span or (group[0].start, group[0].end))[0]
-        first = src.text.rfind("\n", 0, s0) + 1
+        s0 = group[0].shown[0]
         text = src.line_text(s0)
-        eol = src.text.find("\n", s0)
-        marks = [" "] * len(text.rstrip())
-        for e in group:
-            a, b = e.span or (e.start, e.end)
-            for i in range(a - first, max(a - first + 1, min(b, eol if 0 <= eol < b else b) - first)):
-                if 0 <= i < len(marks):
-                    marks[i] = "^"
-        exprs = " and ".join(f"`{shorten(' '.join(src.text[slice(*(e.span or (e.start, e.end)))].split()))}`"
+        exprs = " and ".join(f"`{shorten(' '.join(src.text[slice(*e.shown)].split()))}`"
                              for e in group)
         out.append(f"  where: {display}:{line}, in {exprs}")
         out.append(f"         {text.rstrip()}")
-        out.append(f"         {''.join(marks).rstrip()}")
+        out.append(f"         {carets(src, s0, group)}")
         kinds = list(dict.fromkeys(e.kind for e in group))
         each = f" (each of the {len(group)} marked)" if len(kinds) == 1 and len(group) > 1 else ""
         out.append(f"  what:  {'; '.join(kinds)}{each}")
@@ -126,6 +118,21 @@ def describe(src, repair, display, show):
         if show:
             out += changed_lines(src, group)
     return out
+
+
+def carets(src, s0, group):
+    """A ^ under each character of the line at s0 that an edit of the group shows (one at
+    least per edit; an expression that goes on past the line is marked to its end)."""
+    first = src.text.rfind("\n", 0, s0) + 1
+    eol = src.text.find("\n", s0)
+    eol = len(src.text) if eol < 0 else eol
+    marks = [" "] * (eol - first)
+    for e in group:
+        a, b = e.shown
+        for i in range(a, max(a + 1, min(b, eol))):
+            if first <= i < eol:
+                marks[i - first] = "^"
+    return "".join(marks).rstrip()
 
 
 def changed_lines(src, group):

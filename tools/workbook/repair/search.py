@@ -136,8 +136,8 @@ def search(target, budget=60.0, pairs=True, quiet=False, jobs=2, stop_at_first=F
 
 
 def finish(src, repairs, state, start, baseline, note):
-    found = [Repair(r, tuple(sorted({src.line_of((e.span or (e.start,))[0]) for e in r})),
-                    whole_values(src, r)) for r in repairs]
+    found = [Repair(r, tuple(sorted({src.line_of(e.shown[0]) for e in r})), whole_values(src, r))
+             for r in repairs]
     found.sort(key=Repair.rank)
     return Result(found, state["tried"], state["total"], time.monotonic() - start, baseline, note, src)
 
@@ -163,7 +163,7 @@ def chunks(items, n):
         yield items[i:i + n]
 
 
-def pair_candidates(singles, improvers, src=None, limit=600):
+def pair_candidates(singles, improvers, src, limit=600):
     """Two-edit candidates: first the same change at two places (a variable or an index that
     is wrong twice), two orders of arguments (a matrix built transposed: its entries' indices
     and its size), two numbers of one formula (formula_numbers), then each single that made a
@@ -199,21 +199,19 @@ def formula_numbers(src, singles, seen):
     """Two numbers of one statement changed (a formula's weights misremembered: 1 and 0 for
     1/2 and 1/2), with the same two changes on each line of the same shape (the q and the v
     line of an update): two or four edits."""
-    if src is None:
-        return []
     numbers = [e for e in singles if e.rule == "literal_value"]
     by_line = {}
     for e in numbers:
         by_line.setdefault(src.line_of(e.start), []).append(e)
+    twins = {e: [t for t in numbers if t is not e and change_key(t) == change_key(e) and
+                 parallel(src, e, t)] for e in numbers}   # the same change on a twin line
     out = []
     for line, here in sorted(by_line.items()):
         for a, b in itertools.combinations(here, 2):
             if a.overlaps(b):
                 continue
-            twins = [[t for t in numbers if t is not e and change_key(t) == change_key(e) and
-                      parallel(src, e, t)] for e in (a, b)]
             group = [a, b]
-            for ta, tb in itertools.product(*twins):
+            for ta, tb in itertools.product(twins[a], twins[b]):
                 if src.line_of(ta.start) == src.line_of(tb.start) and \
                         src.line_of(ta.start) > line:
                     group += [ta, tb]
@@ -230,7 +228,7 @@ def parallel(src, a, b):
     """True when edits a and b sit at the same place of two statements of the same shape (the
     stages of a Runge-Kutta step, the q and v lines of an update): the same slip copied from
     one line to the next, the likelier pair."""
-    if src is None or src.line_of(a.start) == src.line_of(b.start):
+    if src.line_of(a.start) == src.line_of(b.start):
         return False
     return shape_before(src, a.start) == shape_before(src, b.start)
 
